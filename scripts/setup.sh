@@ -2,21 +2,38 @@
 # Sets ScaleMPA-Sim up on a Debian 12 machine and runs it.
 #   scripts/setup.sh run    install what is missing, build, run the default simulation
 #   scripts/setup.sh test   install what is missing, build, run the whole test suite
-# Options: --sanitize (AddressSanitizer + UBSan build in build-asan/).
+# Options: --sanitize (AddressSanitizer + UBSan build in build-asan/, with ASAN_OPTIONS,
+# UBSAN_OPTIONS and LSAN_OPTIONS defaulted below); with test, any further arguments go to ctest
+# (e.g. scripts/setup.sh test --sanitize -L sanitize, as .ci/run does).
+# The package list is scripts/packages.txt (also read by scripts/check_packages.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 mode="${1:-run}"
+(($#)) && shift
 build_dir=build
 cmake_extra=()
-if [[ "${2:-}" == "--sanitize" ]]; then
-  build_dir=build-asan
-  cmake_extra=(-DSCALEMPA_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+ctest_extra=()
+for arg in "$@"; do
+  if [[ "$arg" == "--sanitize" ]]; then
+    build_dir=build-asan
+    cmake_extra=(-DSCALEMPA_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+  elif [[ "$mode" == "test" ]]; then
+    ctest_extra+=("$arg")
+  else
+    echo "usage: scripts/setup.sh run|test [--sanitize] [ctest arguments, with test]" >&2
+    exit 2
+  fi
+done
+if [[ "$build_dir" == build-asan ]]; then
+  # Stop at the first error, with a symbolised stack; leak checking stays on (scripts/lsan.supp
+  # lists the few leaks that are SystemC's own). Set any of these to override.
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:check_initialization_order=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:print_suppressions=0}"
 fi
 
-packages=(build-essential cmake pkg-config libsystemc-dev libeigen3-dev libboost-dev
-  libyaml-cpp-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libompl-dev libfcl-dev libnanoflann-dev)
+mapfile -t packages < <(sed -e 's/#.*//' -e 's/[[:space:]]//g' -e '/^$/d' scripts/packages.txt)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -41,10 +58,10 @@ case "$mode" in
       --trace traces/drone.trace.json --trace-window 0:0-50
     ;;
   test)
-    ctest --test-dir "$build_dir" --output-on-failure -j2 --timeout 900
+    ctest --test-dir "$build_dir" --output-on-failure -j2 --timeout 900 "${ctest_extra[@]}"
     ;;
   *)
-    echo "usage: scripts/setup.sh run|test [--sanitize]" >&2
+    echo "usage: scripts/setup.sh run|test [--sanitize] [ctest arguments, with test]" >&2
     exit 2
     ;;
 esac
