@@ -1,0 +1,409 @@
+#pragma once
+// Helpers for tests that run the scalempa program as a child process: a bounded fork/exec with
+// captured stdout and stderr (a child that runs too long is killed, never hangs the suite), an
+// optional signal sent after a delay, fresh temporary folders, leftover checks, the promised
+// error-line form and a walk over a JSON report for numbers that are not finite.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace scalempa::cli_harness {
+namespace fs = std::filesystem;
+
+inline const std::string& binary() {
+  static const std::string b = SCALEMPA_BINARY;
+  return b;
+}
+inline const std::string& configs() {
+  static const std::string c = SCALEMPA_CONFIGS;
+  return c;
+}
+inline std::string config(const std::string& name) {
+  return configs() + "/" + name + ".yaml";
+}
+
+struct ProcOptions {
+  double timeout_s = 20;        // killed (the whole process group) after this long
+  double signal_after_s = -1;   // >= 0: send `signal` this long after the start
+  int signal = SIGINT;
+  std::string cwd;              // empty: inherit
+};
+
+struct ProcResult {
+  int exit_code = -1;      // the exit status, or -1 if it died by a signal / was killed
+  int term_signal = 0;     // the signal that ended it (0: it exited)
+  bool timed_out = false;  // killed by the harness
+  double seconds = 0;      // start to end
+  double after_signal_s = -1;  // from the signal sent to the end (if one was sent)
+  std::string out, err;
+
+  std::string describe() const {
+    std::ostringstream s;
+    if (timed_out) {
+      s << "TIMED OUT after " << seconds << " s (killed)";
+    } else if (term_signal) {
+      s << "killed by signal " << term_signal << " (" << strsignal(term_signal) << ")";
+    } else {
+      s << "exit " << exit_code;
+    }
+    s << " in " << seconds << " s";
+    if (after_signal_s >= 0) s << " (" << after_signal_s << " s after the signal)";
+    std::string e = err.size() > 2000 ? err.substr(0, 2000) + "...[truncated]" : err;
+    s << "; stderr: " << (e.empty() ? std::string("(empty)") : "<<" + e + ">>");
+    return s.str();
+  }
+};
+
+inline double now_s() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// Runs argv[0] (a path) with the arguments; stdout and stderr captured through pipes.
+inline ProcResult run_process(const std::vector<std::string>& argv, const ProcOptions& o = {}) {
+  ProcResult r;
+  int out_pipe[2], err_pipe[2];
+  if (pipe2(out_pipe, O_CLOEXEC) != 0 || pipe2(err_pipe, O_CLOEXEC) != 0) {
+    r.err = "harness: pipe failed";
+    return r;
+  }
+  const double start = now_s();
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    dup2(out_pipe[1], 1);
+    dup2(err_pipe[1], 2);
+    const int devnull = open("/dev/null", O_RDONLY);
+    if (devnull >= 0) dup2(devnull, 0);
+    if (!o.cwd.empty() && chdir(o.cwd.c_str()) != 0) _exit(126);
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    signal(SIGPIPE, SIG_DFL);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  if (pid < 0) {
+    close(out_pipe[0]);
+    close(err_pipe[0]);
+    r.err = "harness: fork failed";
+    return r;
+  }
+  setpgid(pid, pid);  // (also done in the child; whichever runs first)
+  bool out_open = true, err_open = true, exited = false, signalled = false;
+  double signal_at = -1, end = -1;
+  int status = 0;
+  char buf[65536];
+  while (out_open || err_open || !exited) {
+    const double t = now_s() - start;
+    if (!exited) {
+      const pid_t w = waitpid(pid, &status, WNOHANG);
+      if (w == pid) {
+        exited = true;
+        end = now_s();
+      }
+    }
+    if (!exited && !r.timed_out && t > o.timeout_s) {
+      kill(-pid, SIGKILL);
+      kill(pid, SIGKILL);
+      r.timed_out = true;
+    }
+    if (!exited && !signalled && o.signal_after_s >= 0 && t >= o.signal_after_s) {
+      kill(pid, o.signal);
+      signalled = true;
+      signal_at = now_s();
+    }
+    if (exited && (out_open || err_open) && now_s() - end > 5) break;  // a grandchild holds them
+    pollfd fds[2];
+    int n = 0;
+    if (out_open) fds[n++] = {out_pipe[0], POLLIN, 0};
+    if (err_open) fds[n++] = {err_pipe[0], POLLIN, 0};
+    if (n == 0) {
+      if (!exited) usleep(2000);
+      continue;
+    }
+    if (poll(fds, n, 10) <= 0) continue;
+    for (int i = 0; i < n; ++i) {
+      if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      const ssize_t got = read(fds[i].fd, buf, sizeof buf);
+      const bool is_out = fds[i].fd == out_pipe[0];
+      if (got > 0) {
+        // Keep at most 1 MB of each stream.
+        std::string& dst = is_out ? r.out : r.err;
+        if (dst.size() < (1u << 20)) dst.append(buf, static_cast<std::size_t>(got));
+      } else if (got == 0 || (got < 0 && errno != EINTR && errno != EAGAIN)) {
+        (is_out ? out_open : err_open) = false;
+      }
+    }
+  }
+  close(out_pipe[0]);
+  close(err_pipe[0]);
+  r.seconds = end - start;
+  if (signal_at >= 0) r.after_signal_s = end - signal_at;
+  if (WIFEXITED(status)) {
+    r.exit_code = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    r.term_signal = WTERMSIG(status);
+  }
+  return r;
+}
+
+// `scalempa ARGS` with a time limit.
+inline ProcResult scalempa(const std::vector<std::string>& args, double timeout_s = 20,
+                           const std::string& cwd = "") {
+  std::vector<std::string> argv{binary()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  ProcOptions o;
+  o.timeout_s = timeout_s;
+  o.cwd = cwd;
+  return run_process(argv, o);
+}
+
+inline std::string shell_quote(const std::string& s) {
+  bool plain = !s.empty();
+  for (unsigned char c : s) plain &= std::isalnum(c) || std::strchr("/._-=,:+[]", c) != nullptr;
+  if (plain) return s;
+  std::string q;
+  bool ansi = false;
+  for (unsigned char c : s) ansi |= c < 0x20 || c >= 0x7f || c == '\'' || c == '\\';
+  if (!ansi) return "'" + s + "'";
+  q = "$'";
+  for (unsigned char c : s) {
+    if (c == '\'' || c == '\\') {
+      q += '\\';
+      q += static_cast<char>(c);
+    } else if (c == '\n') {
+      q += "\\n";
+    } else if (c < 0x20 || c >= 0x7f) {
+      char h[8];
+      std::snprintf(h, sizeof h, "\\x%02x", c);
+      q += h;
+    } else {
+      q += static_cast<char>(c);
+    }
+  }
+  return q + "'";
+}
+
+// The command line, for messages (paste into a shell from /work/main to reproduce).
+inline std::string command_line(const std::vector<std::string>& args) {
+  std::string s = "scalempa";
+  for (const auto& a : args) {
+    std::string shown = a;
+    if (shown.rfind(configs() + "/", 0) == 0) shown = "configs/" + shown.substr(configs().size() + 1);
+    s += " " + shell_quote(shown);
+  }
+  return s;
+}
+
+// A fresh folder /tmp/scalempa-bad-input-XXXXXX (mkdtemp), removed by the destructor.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& prefix = "scalempa-bad-input") {
+    std::string tmpl = (fs::temp_directory_path() / (prefix + "-XXXXXX")).string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    if (mkdtemp(buf.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = buf.data();
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  std::string str(const std::string& name) const { return (path_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+// Every entry under `dir` (relative paths), recursively; special files included.
+inline std::set<std::string> entries(const fs::path& dir) {
+  std::set<std::string> names;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    names.insert(it->path().lexically_relative(dir).string());
+  }
+  return names;
+}
+
+inline bool is_temporary_name(const std::string& name) {
+  return name.find(".tmp.") != std::string::npos || name.find(".partial.vcd") != std::string::npos ||
+         name.find(".partial") != std::string::npos;
+}
+
+// Entries under `dir` that are temporaries.
+inline std::vector<std::string> temporaries(const fs::path& dir) {
+  std::vector<std::string> t;
+  for (const auto& e : entries(dir)) {
+    if (is_temporary_name(fs::path(e).filename().string())) t.push_back(e);
+  }
+  return t;
+}
+
+inline std::string join(const std::set<std::string>& s) {
+  std::string j;
+  for (const auto& e : s) j += (j.empty() ? "" : ", ") + e;
+  return j.empty() ? "(none)" : j;
+}
+
+inline std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
+// The promised failure form on stderr: exactly ONE line
+//   scalempa: error: SOURCE[:LINE]: what is wrong
+// where SOURCE is one of `sources` (config file, "--set k=v", task file, option, output path)
+// or any existing regular file (a config the command's config refers to). Returns "" if the
+// text has that form, else what is wrong with it.
+inline std::string error_line_problem(const std::string& err,
+                                      const std::vector<std::string>& sources) {
+  const std::string prefix = "scalempa: error: ";
+  if (err.empty()) return "stderr is empty";
+  if (err.back() != '\n') return "stderr does not end with a newline";
+  const auto lines = std::count(err.begin(), err.end(), '\n');
+  if (lines != 1) return "stderr has " + std::to_string(lines) + " lines, not one";
+  if (!starts_with(err, prefix)) return "stderr does not start with '" + prefix + "'";
+  const std::string rest = err.substr(prefix.size(), err.size() - prefix.size() - 1);
+  std::size_t after = std::string::npos;
+  // A source holding control characters or bytes outside ASCII (a newline or a non-UTF-8 byte
+  // in a --set) is shown made safe for one line; accept the usual spellings.
+  std::vector<std::string> all = sources;
+  for (const auto& s : sources) {
+    if (std::none_of(s.begin(), s.end(),
+                     [](unsigned char c) { return c < 0x20 || c >= 0x7f; }))
+      continue;
+    for (const char* ctl : {"; ", "\\n", " ", "", "?", "\\x0a", "\\u000a"}) {
+      for (int high = 0; high < 3; ++high) {
+        std::string v;
+        for (unsigned char c : s) {
+          char h[8];
+          if (c < 0x20 || c == 0x7f) {
+            if (c == '\n' || high == 0) {
+              v += ctl;
+            } else {
+              std::snprintf(h, sizeof h, high == 1 ? "\\x%02X" : "\\x%02x", c);
+              v += h;
+            }
+          } else if (c >= 0x80 && high > 0) {
+            std::snprintf(h, sizeof h, high == 1 ? "\\x%02X" : "\\x%02x", c);
+            v += h;
+          } else {
+            v += static_cast<char>(c);
+          }
+        }
+        all.push_back(v);
+      }
+    }
+  }
+  for (const auto& s : all) {
+    if (!s.empty() && starts_with(rest, s) && rest.size() > s.size() && rest[s.size()] == ':') {
+      after = s.size();
+      break;
+    }
+  }
+  if (after == std::string::npos && starts_with(rest, "--set ") &&
+      std::any_of(sources.begin(), sources.end(),
+                  [](const std::string& s) { return starts_with(s, "--set "); })) {
+    // A --set shown shortened or escaped in some other way: up to the first ": ".
+    const auto colon = rest.find(": ", 6);
+    if (colon != std::string::npos) after = colon;
+  }
+  if (after == std::string::npos) {
+    // A referenced file (e.g. configs/robots/drone.yaml).
+    const auto colon = rest.find(':');
+    if (colon != std::string::npos && colon > 0) {
+      std::error_code ec;
+      if (fs::is_regular_file(rest.substr(0, colon), ec)) after = colon;
+    }
+  }
+  if (after == std::string::npos) return "the line does not start with a known SOURCE followed by ':'";
+  std::size_t p = after + 1;
+  while (p < rest.size() && std::isdigit(static_cast<unsigned char>(rest[p]))) ++p;  // [:LINE]
+  if (p > after + 1) {
+    if (p >= rest.size() || rest[p] != ':') return "SOURCE:LINE not followed by ':'";
+    ++p;
+  }
+  if (p >= rest.size() || rest[p] != ' ') return "no ': ' after the SOURCE";
+  const std::string what = rest.substr(p + 1);
+  if (what.find_first_not_of(' ') == std::string::npos) return "nothing after the SOURCE";
+  return "";
+}
+
+// "" if every number in `j` is finite and no null appears (a null is where nlohmann writes a
+// NaN or infinity), else the JSON path of the first offender.
+inline std::string non_finite_path(const nlohmann::json& j, const std::string& path = "") {
+  if (j.is_null()) return (path.empty() ? "/" : path) + " is null";
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    return (path.empty() ? "/" : path) + " is not finite";
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string p = non_finite_path(it.value(), path + "/" + it.key());
+      if (!p.empty()) return p;
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string p = non_finite_path(j[i], path + "/" + std::to_string(i));
+      if (!p.empty()) return p;
+    }
+  }
+  return "";
+}
+
+// "" if `file` is a JSON report with only finite numbers, else what is wrong.
+inline std::string report_problem(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return file.string() + ": no report written";
+  const std::string text = slurp(file);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const std::exception& e) {
+    return file.string() + ": not valid JSON: " + e.what();
+  }
+  const std::string p = non_finite_path(j);
+  return p.empty() ? "" : file.string() + ": " + p;
+}
+
+}  // namespace scalempa::cli_harness
