@@ -363,6 +363,18 @@ TEST_F(BadInput, CheckConfigRejectsAnUnknownCollisionVariant) {
   EXPECT_EQ(by_run.err, r.err) << "run and check-config disagree";
 }
 
+TEST_F(BadInput, AReferenceNameTooLongForAFileName) {
+  // Found by the fuzz test: "internal error: filesystem error: status: File name too long", exit 3.
+  const std::string name(300, 'x');
+  for (const char* key : {"robot", "architecture", "architecture.tech"}) {
+    const std::string set = std::string(key) + "=" + name;
+    const ProcResult r = expect_rejected({"check-config", config("drone"), "--set", set}, {key});
+    const Args args =
+        cat(cat({"run", config("drone")}, kSmall), {"--set", set, "--report", path("r.json")});
+    expect_check_config_agrees(args, expect_rejected(args));
+  }
+}
+
 // --- workload generation ----------------------------------------------------------------------
 
 TEST_F(BadInput, WorkloadGenerationFailureNamesAKey) {
