@@ -13,7 +13,7 @@ std::string default_config_dir() {
 
 RunConfig load_run_config(const std::string& path, const Overrides& overrides) {
   RunConfig config;
-  YamlLoader::load(path, config, default_config_dir(), &overrides);
+  YamlLoader::load(path, config, default_config_dir(), &overrides, &config.origins);
   if (!config.architecture.tech.loaded()) {
     // No tech section anywhere (an override reaching into one would have made it and failed its
     // checks): the default table.

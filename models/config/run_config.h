@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/config/architecture_config.h"
+#include "models/config/key_origins.h"
 #include "models/config/planner_config.h"
 #include "models/config/workload_config.h"
 #include "models/config/yaml_loader.h"
@@ -21,6 +22,8 @@ struct RunConfig {
   WorkloadConfig workload;
   PlannerConfig planner;
   ArchitectureConfig architecture;
+  // Where each key was set (not a key itself): checks made after loading blame its line.
+  KeyOrigins origins;
 
   template <class V>
   void visit(V& v) {

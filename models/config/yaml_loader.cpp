@@ -1,14 +1,25 @@
 #include "models/config/yaml_loader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "models/util/input_error.h"
 
 namespace scalempa {
 namespace fs = std::filesystem;
+namespace {
+
+// Without the error_code the filesystem query throws on a name the OS refuses (too long, say).
+bool is_readable_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+}  // namespace
 
 std::string Range::describe() const {
   std::ostringstream s;
@@ -31,14 +42,59 @@ void add_override(Overrides& overrides, const std::string& assignment) {
   if (eq == std::string::npos || eq == 0) {
     throw InputError("--set " + assignment + ": expected KEY.PATH=VALUE");
   }
-  overrides[assignment.substr(0, eq)] = assignment.substr(eq + 1);
+  const std::string key = assignment.substr(0, eq);
+  for (const char c : key) {
+    const auto u = static_cast<unsigned char>(c);
+    if (!(std::isalnum(u) || c == '.' || c == '_' || c == '-')) {
+      throw InputError("--set " + assignment + ": " + key +
+                       ": a key path holds only letters, digits, '_', '-' and '.'");
+    }
+  }
+  if (!overrides.emplace(key, assignment.substr(eq + 1)).second) {
+    throw InputError("--set " + assignment + ": " + key + ": set twice on the command line");
+  }
 }
 
+namespace {
+
+// Every map in `node` (recursively) must have distinct keys: yaml-cpp keeps both and lookups see
+// only the first, so a second value would be silently ignored.
+void check_duplicate_keys(const YAML::Node& node, const std::string& source,
+                          const std::string& path) {
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+      const std::string child = path.empty() ? k : path + "." + k;
+      const int line = it->first.Mark().line + 1;
+      const auto [pos, fresh] = first_line.emplace(k, line);
+      if (!fresh) {
+        const bool lines = source.rfind("--set ", 0) != 0;
+        throw InputError(
+            source + (lines ? ":" + std::to_string(line) : "") + ": " + child + ": duplicate key" +
+            (lines ? " (first given at line " + std::to_string(pos->second) + ")" : ""));
+      }
+      check_duplicate_keys(it->second, source, child);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      check_duplicate_keys(node[i], source, path + "." + std::to_string(i));
+  }
+}
+
+// True if `s` is well-formed UTF-8 without control characters (a name must print on one line).
+bool printable_utf8(const std::string& s) {
+  return one_line(s) == s;
+}
+
+}  // namespace
+
 YAML::Node YamlLoader::parse_file(const std::string& file) {
-  if (!fs::is_regular_file(file)) throw InputError(file + ": cannot read: no such file");
+  if (!is_readable_file(file)) throw InputError(file + ": cannot read: no such file");
   try {
     YAML::Node root = YAML::LoadFile(file);
     if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    check_duplicate_keys(root, file, "");
     if (!root.IsMap()) {
       throw InputError(file + ":" + std::to_string(root.Mark().line + 1) +
                        ": expected a mapping of keys at the top level");
@@ -48,13 +104,23 @@ YAML::Node YamlLoader::parse_file(const std::string& file) {
     throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": cannot read");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ": malformed YAML: " + e.msg);
   }
 }
 
 YamlLoader::YamlLoader(std::string file, YAML::Node root, std::string config_dir,
                        const Overrides* overrides)
-    : config_dir_(std::move(config_dir)), overrides_(overrides) {
+    : config_dir_(std::move(config_dir)), overrides_(overrides), origins_(file) {
   stack_.push_back({std::move(root), "", std::move(file), {}});
+}
+
+void YamlLoader::note_origin(const YAML::Node& node, const std::string& source,
+                             const std::string& path) {
+  std::string where = source;
+  if (source.rfind("--set ", 0) != 0 && node.IsDefined() && !node.Mark().is_null())
+    where += ":" + std::to_string(node.Mark().line + 1);
+  origins_.record(path, where);
 }
 
 std::string YamlLoader::child_path(const std::string& key) const {
@@ -71,11 +137,14 @@ YAML::Node YamlLoader::lookup(const char* key, std::string* source) {
     if (it != overrides_->end()) {
       used_overrides_.push_back(path);
       *source = "--set " + it->first + "=" + it->second;
+      YAML::Node value;
       try {
-        return YAML::Load(it->second);
-      } catch (const YAML::ParserException& e) {
+        value = YAML::Load(it->second);
+      } catch (const YAML::Exception& e) {
         throw InputError(*source + ": " + path + ": malformed value: " + e.msg);
       }
+      check_duplicate_keys(value, *source, path);
+      return value;
     }
   }
   *source = f.file;
@@ -128,6 +197,7 @@ void YamlLoader::number(const char* key, double& value, Range range, const char*
          "value " + node.Scalar() + " is out of range (" + range.describe() + ")");
   }
   value = v;
+  note_origin(node, source, path);
 }
 
 void YamlLoader::integer(const char* key, std::int64_t& value, Range range, const char*) {
@@ -144,6 +214,7 @@ void YamlLoader::integer(const char* key, std::int64_t& value, Range range, cons
          "value " + node.Scalar() + " is out of range (" + range.describe() + ")");
   }
   value = static_cast<std::int64_t>(v);
+  note_origin(node, source, path);
 }
 
 void YamlLoader::flag(const char* key, bool& value, const char*) {
@@ -156,6 +227,7 @@ void YamlLoader::flag(const char* key, bool& value, const char*) {
   } catch (const YAML::Exception&) {
     fail(node, source, child_path(key), "expected true or false, got " + quoted(node));
   }
+  note_origin(node, source, child_path(key));
 }
 
 void YamlLoader::text(const char* key, std::string& value, const std::vector<std::string>& choices,
@@ -166,12 +238,16 @@ void YamlLoader::text(const char* key, std::string& value, const std::vector<std
   const std::string path = child_path(key);
   if (!node.IsScalar()) fail(node, source, path, "expected a name, got " + quoted(node));
   const std::string v = node.Scalar();
+  if (!printable_utf8(v) || v.size() > 4096) {
+    fail(node, source, path, "expected a name of printable UTF-8 text (at most 4096 bytes)");
+  }
   if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
     std::string known;
     for (const auto& c : choices) known += (known.empty() ? "" : ", ") + c;
     fail(node, source, path, "unknown value '" + v + "' (expected one of: " + known + ")");
   }
   value = v;
+  note_origin(node, source, path);
 }
 
 void YamlLoader::numbers(const char* key, std::vector<double>& value, int size, Range range,
@@ -199,13 +275,15 @@ void YamlLoader::numbers(const char* key, std::vector<double>& value, int size, 
     out.push_back(v);
   }
   value = std::move(out);
+  note_origin(node, source, path);
 }
 
 bool YamlLoader::begin_section(const char* key, const char* ref_dir) {
   std::string source;
   YAML::Node node = lookup(key, &source);
   const std::string path = child_path(key);
-  std::string file = stack_.back().file;
+  // A section given inline by --set is blamed on the --set, not on the file it replaced.
+  std::string file = source.rfind("--set ", 0) == 0 ? source : stack_.back().file;
   if (!node.IsDefined() || node.IsNull()) {
     // An absent section is left at its defaults, unless an override reaches into it.
     bool overridden = false;
@@ -223,17 +301,19 @@ bool YamlLoader::begin_section(const char* key, const char* ref_dir) {
     } else {
       candidate = fs::path(config_dir_) / ref_dir / (name + ".yaml");
     }
-    if (!fs::is_regular_file(candidate)) {
+    if (!is_readable_file(candidate)) {
       fail(node, source, path,
            "cannot find '" + name + "' (looked for " + candidate.string() + ")");
     }
     file = candidate.lexically_normal().string();
     node.reset(parse_file(file));
+    origins_.record(path, file);
   } else if (!node.IsMap()) {
     fail(node, source, path,
          std::string("expected a section") + (ref_dir ? " or a name" : "") + ", got " +
              quoted(node));
   }
+  if (!origins_.has(path)) note_origin(node, source, path);
   stack_.push_back({node, path, file, {}});
   return true;
 }

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "models/config/key_origins.h"
 #include "models/config/visitor.h"
 
 namespace scalempa {
@@ -24,14 +25,18 @@ class YamlLoader : public ConfigVisitor {
 
   // Loads `file` into `target`. Any unknown key, wrong type or out-of-range value throws
   // InputError("file:line: key.path: what is wrong"). Overrides not used by any key are an error.
+  // `origins`, if given, receives where every key that was set came from.
   template <class S>
   static void load(const std::string& file, S& target, const std::string& config_dir,
-                   const Overrides* overrides = nullptr) {
+                   const Overrides* overrides = nullptr, KeyOrigins* origins = nullptr) {
     YamlLoader loader(file, parse_file(file), config_dir, overrides);
     target.visit(loader);
     loader.finish();
+    if (origins) *origins = loader.origins_;
   }
 
+  // Parses a YAML file whose top level is a mapping; a duplicate key anywhere is an error naming
+  // both lines.
   static YAML::Node parse_file(const std::string& file);
 
   using ConfigVisitor::integer;
@@ -70,11 +75,14 @@ class YamlLoader : public ConfigVisitor {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& source, const std::string& path,
                          const std::string& what) const;
   void check_unknown_keys(const Frame& frame) const;
+  // Records where the value of `path` came from, for KeyOrigins.
+  void note_origin(const YAML::Node& node, const std::string& source, const std::string& path);
 
   std::string config_dir_;
   const Overrides* overrides_;
   std::vector<std::string> used_overrides_;
   std::vector<Frame> stack_;
+  KeyOrigins origins_;
 };
 
 }  // namespace scalempa

@@ -201,7 +201,7 @@ Design build_design(const ArchitectureConfig& a, const PlannerConfig& p) {
     m.fifos.push_back({"batch_go", 1, kWord});
     // A node: configuration, parent, cost, first child, next sibling.
     m.banks.push_back({"exploration_tree_memory", "nodes", a.memories.exploration_tree.nodes,
-                       config_bits + 4 * kWord});
+                       config_bits + 4 * kWord, "architecture.memories.exploration_tree.nodes"});
     d.modules.push_back(std::move(m));
   }
   {  // The Multi-resolution Hash-grid Memory: levels x entries Grid Memory words (tag, count,
@@ -212,23 +212,28 @@ Design build_design(const ArchitectureConfig& a, const PlannerConfig& p) {
         "multires_hash_grid_memory", "Grid Memory (all levels) and Linked Memory", {}, {}, {}};
     m.banks.push_back({"multires_hash_grid_memory", "grid",
                        static_cast<std::int64_t>(levels) * g.entries,
-                       D * kCoordBits + kCountBits + g.local_capacity * kIdBits + kPointerBits});
+                       D * kCoordBits + kCountBits + g.local_capacity * kIdBits + kPointerBits,
+                       "planner.node_grid.entries"});
     m.banks.push_back({"multires_hash_grid_memory", "linked", g.linked_chunks,
-                       g.chunk_capacity * kIdBits + kPointerBits});
+                       g.chunk_capacity * kIdBits + kPointerBits,
+                       "planner.node_grid.linked_chunks"});
     d.modules.push_back(std::move(m));
   }
   {  // The Obstacle Hash-grid Memory over the 3D workspace.
     const auto& g = p.obstacle_grid;
     ModuleDesign m{"obstacle_hash_grid_memory", "Grid Memory and Linked Memory", {}, {}, {}};
     m.banks.push_back({"obstacle_hash_grid_memory", "grid", g.entries,
-                       3 * kCoordBits + kCountBits + g.local_capacity * kIdBits + kPointerBits});
+                       3 * kCoordBits + kCountBits + g.local_capacity * kIdBits + kPointerBits,
+                       "planner.obstacle_grid.entries"});
     m.banks.push_back({"obstacle_hash_grid_memory", "linked", g.linked_chunks,
-                       g.chunk_capacity * kIdBits + kPointerBits});
+                       g.chunk_capacity * kIdBits + kPointerBits,
+                       "planner.obstacle_grid.linked_chunks"});
     d.modules.push_back(std::move(m));
   }
   {
     ModuleDesign m{"obstacle_obb_memory", "one OBB (15 words) per entry", {}, {}, {}};
-    m.banks.push_back({"obstacle_obb_memory", "obbs", a.memories.obstacle_obb.entries, kObbBits});
+    m.banks.push_back({"obstacle_obb_memory", "obbs", a.memories.obstacle_obb.entries, kObbBits,
+                       "architecture.memories.obstacle_obb.entries"});
     d.modules.push_back(std::move(m));
   }
   return d;
@@ -283,14 +288,15 @@ BankArea cut_into_macros(const SramBank& bank, const TechTable& t) {
       ceil_div(bank.word_bits, static_cast<std::int64_t>(t.sram_macro.max_width_bits)));
   b.macro_width = static_cast<int>(ceil_div(bank.word_bits, b.columns));
   const double column_kb = static_cast<double>(bank.words) * b.macro_width / 8.0 / 1024.0;
-  b.rows = static_cast<int>(std::ceil(column_kb / t.sram_macro.max_macro_kb - 1e-12));
+  b.rows = std::max(1, static_cast<int>(std::ceil(column_kb / t.sram_macro.max_macro_kb - 1e-12)));
   const std::int64_t words_per_macro = ceil_div(bank.words, b.rows);
   b.macro_kb = static_cast<double>(words_per_macro) * b.macro_width / 8.0 / 1024.0;
   try {
     b.macro = sram_figures(t, b.macro_kb, b.macro_width);
   } catch (const InputError& e) {
-    throw InputError(bank.memory + " (" + bank.bank + ": " + std::to_string(bank.words) +
-                     " words of " + std::to_string(bank.word_bits) + " bits): " + e.what());
+    throw KeyError(bank.key, bank.memory + " (" + bank.bank + ": " + std::to_string(bank.words) +
+                                 " words of " + std::to_string(bank.word_bits) +
+                                 " bits) needs macros the table lacks: " + e.what());
   }
   const int macros = b.columns * b.rows;
   b.area_um2 = macros * b.macro.area_um2;

@@ -49,6 +49,7 @@ struct SramBank {
   std::string bank;
   std::int64_t words = 0;
   int word_bits = 0;
+  std::string key;  // the config key that sizes it, named when the table has no macro for it
   double kb() const { return static_cast<double>(words) * word_bits / 8.0 / 1024.0; }
 };
 

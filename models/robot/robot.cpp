@@ -57,23 +57,25 @@ Robot Robot::from_spec(const RobotSpec& spec, double workspace_side) {
   r.workspace_side_ = workspace_side;
   if (spec.kind == "drone") {
     if (!(workspace_side > 0))
-      throw InputError("robot " + spec.name + ": workspace side must be > 0");
+      throw KeyError("workload.workspace", "the drone's workspace side must be > 0");
     r.lower_.resize(3);
     r.upper_.resize(3);
     for (int k = 0; k < 3; ++k) {
       const double margin = spec.body_half_extents[static_cast<std::size_t>(k)];
       if (2 * margin >= workspace_side) {
-        throw InputError("robot " + spec.name + ": body does not fit a workspace of side " +
-                         std::to_string(workspace_side));
+        throw KeyError("workload.workspace", "robot " + spec.name +
+                                                 ": its body does not fit a workspace of side " +
+                                                 std::to_string(workspace_side));
       }
       r.lower_[k] = -0.5 * workspace_side + margin;
       r.upper_[k] = 0.5 * workspace_side - margin;
     }
     return r;
   }
-  if (spec.links.empty()) throw InputError("robot " + spec.name + ": links: it has zero links");
+  if (spec.links.empty()) throw KeyError("robot.links", "robot " + spec.name + " has zero links");
   const int n = static_cast<int>(spec.joints.size());
-  if (n < 1 || n > kMaxDof) throw InputError("robot " + spec.name + ": joints: need 1 to 8 joints");
+  if (n < 1 || n > kMaxDof)
+    throw KeyError("robot.joints", "robot " + spec.name + ": need 1 to 8 joints");
   r.lower_.resize(n);
   r.upper_.resize(n);
   for (int i = 0; i < n; ++i) {

@@ -7,9 +7,32 @@
 
 namespace scalempa {
 
+// `text` on one line: newlines become "; ", other control characters and bytes that are not
+// UTF-8 become \xNN escapes, so an error message quoting bad input stays one printable line.
+std::string one_line(const std::string& text);
+
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  explicit InputError(const std::string& message) : std::runtime_error(one_line(message)) {}
+};
+
+}  // namespace scalempa
+
+namespace scalempa {
+
+// Bad input found by code that knows the key but not where it was set (the power model, the
+// grids, the task generator): `key` is the config path ("planner.node_grid.entries"). Whoever
+// holds the config's KeyOrigins turns it into a full InputError (`KeyOrigins::error`).
+class KeyError : public InputError {
+ public:
+  KeyError(std::string key, const std::string& what)
+      : InputError(key + ": " + what), key_(one_line(key)), what_(one_line(what)) {}
+  const std::string& key() const { return key_; }
+  const std::string& problem() const { return what_; }
+
+ private:
+  std::string key_;
+  std::string what_;
 };
 
 }  // namespace scalempa

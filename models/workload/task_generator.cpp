@@ -86,17 +86,18 @@ TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& o) {
       int tries = 0;
       for (;; ++tries) {
         if (tries >= o.max_tries) {
-          throw InputError("gen-tasks (" + describe(robot, o) + "): task " + std::to_string(t) +
-                           ": no place for obstacle " + std::to_string(j) +
-                           " clear of the keep-out box in " + std::to_string(o.max_tries) +
-                           " tries");
+          throw KeyError("workload.obstacles",
+                         "task " + std::to_string(t) + ": no place for obstacle " +
+                             std::to_string(j) + " clear of the keep-out box in " +
+                             std::to_string(o.max_tries) + " tries (" + describe(robot, o) + ")");
         }
         Obb box;
         if (!obstacle_center(robot, rng, o.max_tries, &box.center)) {
-          throw InputError("gen-tasks (" + describe(robot, o) + "): task " + std::to_string(t) +
-                           ": no centre for obstacle " + std::to_string(j) +
-                           " within reach above min_z " + std::to_string(env.min_z) + " in " +
-                           std::to_string(o.max_tries) + " tries");
+          throw KeyError("robot.environment.min_z",
+                         "task " + std::to_string(t) + ": no centre for obstacle " +
+                             std::to_string(j) + " within reach above min_z " +
+                             std::to_string(env.min_z) + " in " + std::to_string(o.max_tries) +
+                             " tries (" + describe(robot, o) + ")");
         }
         box.half_extents = 0.5 * size;
         box.rotation = o.axis_aligned ? Mat3::Identity() : random_rotation(rng);
@@ -109,10 +110,11 @@ TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& o) {
       int tries = 0;
       do {
         if (tries++ >= o.max_tries) {
-          throw InputError("gen-tasks (" + describe(robot, o) + "): task " + std::to_string(t) +
-                           ": no collision-free " + (q == &task.start ? "start" : "goal") +
-                           " found in " + std::to_string(o.max_tries) +
-                           " tries; the setting is too cluttered");
+          throw KeyError("workload.obstacles",
+                         "task " + std::to_string(t) + ": no collision-free " +
+                             (q == &task.start ? "start" : "goal") + " found in " +
+                             std::to_string(o.max_tries) +
+                             " tries; the setting is too cluttered (" + describe(robot, o) + ")");
         }
         *q = random_config(robot, rng);
       } while (config_in_collision(robot, *q, task.obstacles, env.clearance));

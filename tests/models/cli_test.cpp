@@ -199,7 +199,7 @@ TEST_F(CliTest, CheckConfigRobotThatCannotBeBuilt) {
   // The body does not fit the workspace: only building the robot finds it; the config is named.
   expect_rejected(
       "check-config " + quote(kConfigs + "/drone.yaml") + " --set workload.workspace=1.5",
-      kConfigs + "/drone.yaml: robot drone: body does not fit");
+      "--set workload.workspace=1.5: workload.workspace: robot drone: its body does not fit");
 }
 
 TEST_F(CliTest, GenTasksUnknownRobot) {
@@ -227,7 +227,7 @@ TEST_F(CliTest, GenTasksTooClutteredForAStart) {
 
 TEST_F(CliTest, GenTasksOutputInAMissingDirectory) {
   expect_rejected("gen-tasks --robot drone --obstacles 2 --tasks 2 --out nodir/t.json",
-                  "nodir/t.json: cannot open for writing");
+                  "nodir/t.json: cannot write: the folder nodir does not exist");
 }
 
 TEST_F(CliTest, GenTasksBadArguments) {

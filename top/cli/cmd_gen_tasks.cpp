@@ -1,10 +1,13 @@
 // scalempa gen-tasks --robot NAME [--workspace SIDE] --obstacles M --tasks N --seed S --out FILE
 #include <chrono>
 #include <iostream>
+#include <map>
 
 #include "models/config/run_config.h"
 #include "models/robot/robot_loader.h"
 #include "models/util/input_error.h"
+#include "models/util/json_text.h"
+#include "models/util/output_files.h"
 #include "models/workload/task_generator.h"
 #include "top/cli/args.h"
 #include "top/cli/commands.h"
@@ -36,14 +39,32 @@ int cmd_gen_tasks(int argc, char** argv) {
   const std::string out = args.required("--out");
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Robot robot = Robot::from_spec(spec, side);
-  const TaskSet set = generate_tasks(robot, o);
-  save_task_set(set, out);
+  OutputFiles outputs;
+  outputs.reserve(out);
+  TaskSet set;
+  std::string robot_name;
+  try {
+    const Robot robot = Robot::from_spec(spec, side);
+    robot_name = robot.name();
+    set = generate_tasks(robot, o);
+  } catch (const KeyError& e) {
+    // The generator names config keys; here they are this command's options.
+    static const std::map<std::string, std::string> option = {
+        {"workload.obstacles", "--obstacles"},
+        {"workload.workspace", "--workspace"},
+        {"workload.max_tries", "--max-tries"}};
+    const auto it = option.find(e.key());
+    const std::string source =
+        it != option.end() ? "gen-tasks " + it->second : "--robot " + args.get("--robot");
+    throw InputError(source + ": " + e.key() + ": " + e.problem());
+  }
+  outputs.write(out, json_text(to_json(set), 1));
+  outputs.commit();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "wrote " << set.tasks.size() << " tasks for " << robot.name() << " (" << o.obstacles
+  std::cout << "wrote " << set.tasks.size() << " tasks for " << robot_name << " (" << o.obstacles
             << " obstacles";
-  if (robot.is_drone()) std::cout << ", workspace " << side;
+  if (spec.kind == "drone") std::cout << ", workspace " << side;
   std::cout << ", seed " << o.seed << ") to " << out << " in " << seconds << " s\n";
   return 0;
 }

@@ -39,8 +39,8 @@ ModuleFactory find_variant(const std::string& family, const std::string& name) {
   }
   std::string known;
   for (const auto& n : variant_names(family)) known += (known.empty() ? "" : ", ") + n;
-  throw InputError("architecture." + family + ".variant: unknown variant '" + name +
-                   "' (known: " + known + ")");
+  throw KeyError("architecture." + family + ".variant",
+                 "unknown variant '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace scalempa

@@ -1,0 +1,20 @@
+#pragma once
+// The one validation path of `run`, `plan` and `check-config`: everything any of them rejects is
+// found here, before any planning or simulation starts, with the same one-line message
+// ("SOURCE[:LINE]: key.path: what is wrong", SOURCE the file or the --set that gave the key).
+#include <string>
+
+#include "models/config/run_config.h"
+#include "models/workload/workload.h"
+
+namespace scalempa {
+
+// Loads the config and checks the design it describes: module variants, memories the technology
+// table can build, area and power figures that stay finite.
+RunConfig load_checked_config(const std::string& path, const Overrides& overrides);
+
+// The robot and the tasks (from `tasks_file`, the config's workload.tasks_file, or generated),
+// with the planning bounds checked for that robot.
+Workload load_checked_workload(const RunConfig& config, const std::string& tasks_file);
+
+}  // namespace scalempa
