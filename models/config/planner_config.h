@@ -7,6 +7,10 @@
 
 namespace scalempa {
 
+// A grid memory's IDs are held on the host too: at most this many, so that no config can exhaust
+// the host's memory (the paper's memories hold about 100,000).
+inline constexpr double kMaxGridIds = 1 << 26;
+
 // The multi-resolution node grid (Sec. IV-A) and its hash-grid storage (Sec. IV-B).
 struct NodeGridConfig {
   int levels = 3;                 // resolution levels (1: single resolution)
@@ -27,9 +31,10 @@ struct NodeGridConfig {
   template <class V>
   void visit(V& v) {
     v.integer("levels", levels, between(1, 8), "resolution levels");
-    v.number("finest_cell", finest_cell, at_least(0), "finest cell side (0: 10 x stride)");
+    v.number("finest_cell", finest_cell, between(0, 1e6), "finest cell side (0: 10 x stride)");
     v.number("level_ratio", level_ratio, between(1.01, 64), "cell growth per coarser level");
-    v.number("density_threshold", density_threshold, above(0), "nodes per cell to use a level");
+    v.number("density_threshold", density_threshold, {0, 1e6, false},
+             "nodes per cell to use a level");
     v.flag("folding", folding, "give coarse levels' memory to finer levels");
     v.number("fold_load", fold_load, between(0, 1),
              "finest-level load factor that triggers a fold");
@@ -37,6 +42,14 @@ struct NodeGridConfig {
     v.integer("local_capacity", local_capacity, between(1, 1024), "IDs in an entry");
     v.integer("linked_chunks", linked_chunks, between(0, 1 << 24), "Linked Memory chunks");
     v.integer("chunk_capacity", chunk_capacity, between(1, 1024), "IDs per chunk");
+    v.check(finest_cell == 0 || finest_cell >= 1e-6, "finest_cell",
+            "a cell side must be 0 (10 x stride) or at least 1e-6");
+    v.check(static_cast<double>(levels) * entries * (local_capacity + 1) +
+                    static_cast<double>(linked_chunks) * (chunk_capacity + 1) <=
+                kMaxGridIds,
+            "entries",
+            "levels x entries x local_capacity + linked_chunks x chunk_capacity is more than 2^26 "
+            "node IDs (a 256 MiB memory on the host)");
   }
 };
 
@@ -50,11 +63,19 @@ struct ObstacleGridConfig {
 
   template <class V>
   void visit(V& v) {
-    v.number("cell", cell, at_least(0), "cell side (0: robot OBB or obstacle size)");
+    v.number("cell", cell, between(0, 1e6), "cell side (0: robot OBB or obstacle size)");
     v.integer("entries", entries, between(1, 1 << 24), "Grid Memory entries");
     v.integer("local_capacity", local_capacity, between(1, 1024), "obstacle IDs in an entry");
     v.integer("linked_chunks", linked_chunks, between(0, 1 << 24), "Linked Memory chunks");
     v.integer("chunk_capacity", chunk_capacity, between(1, 1024), "IDs per chunk");
+    v.check(cell == 0 || cell >= 1e-6, "cell",
+            "a cell side must be 0 (automatic) or at least 1e-6");
+    v.check(static_cast<double>(entries) * (local_capacity + 1) +
+                    static_cast<double>(linked_chunks) * (chunk_capacity + 1) <=
+                kMaxGridIds,
+            "entries",
+            "entries x local_capacity + linked_chunks x chunk_capacity is more than 2^26 obstacle "
+            "IDs (a 256 MiB memory on the host)");
   }
 };
 
@@ -84,6 +105,7 @@ struct PlannerConfig {
   double goal_bias = 0.05;          // probability that x_rand is the goal
   double goal_tolerance = 0;        // a node this close to the goal connects to it; 0: stride
   int max_iterations = 20000;       // hard cap on samples drawn per task
+  double time_limit_s = 60;         // host seconds per task (as OMPL's solve time); 0: none
   std::int64_t seed = 1;            // sample stream seed (task t uses derive_seed(seed, t))
   int refine_iterations = 0;        // samples drawn after the first solution
   double near_gamma = 0;            // r_near = min(gamma (log n / n)^(1/d), max); 0: 10 x stride
@@ -102,20 +124,25 @@ struct PlannerConfig {
 
   template <class V>
   void visit(V& v) {
-    v.number("stride", stride, above(0), "steering step");
-    v.number("collision_resolution", collision_resolution, at_least(0),
+    v.number("stride", stride, between(1e-6, 1e6), "steering step");
+    v.number("collision_resolution", collision_resolution, between(0, 1e6),
              "distance between motion check points (0: stride / 8)");
     v.flag("swept_margin", swept_margin, "grow links so motions are free between check points");
     v.number("goal_bias", goal_bias, between(0, 1), "probability of sampling the goal");
-    v.number("goal_tolerance", goal_tolerance, at_least(0), "goal connection distance (0: stride)");
-    v.integer("max_iterations", max_iterations, between(1, 1e9), "samples per task at most");
+    v.number("goal_tolerance", goal_tolerance, between(0, 1e6),
+             "goal connection distance (0: stride)");
+    v.integer("max_iterations", max_iterations, between(1, 1e7), "samples per task at most");
+    v.number("time_limit_s", time_limit_s, between(0, 86400),
+             "host seconds per task before it ends `time_limit` (0: no limit)");
     v.integer("seed", seed, between(0, 9.0e15), "sample stream seed");
-    v.integer("refine_iterations", refine_iterations, between(0, 1e9),
+    v.integer("refine_iterations", refine_iterations, between(0, 1e7),
               "samples after first solution");
-    v.number("near_gamma", near_gamma, at_least(0), "RRT* radius constant (0: 10 x stride)");
-    v.number("near_radius_max", near_radius_max, at_least(0), "RRT* radius bound (0: 2 x stride)");
+    v.number("near_gamma", near_gamma, between(0, 1e6), "RRT* radius constant (0: 10 x stride)");
+    v.number("near_radius_max", near_radius_max, between(0, 1e6),
+             "RRT* radius bound (0: 2 x stride)");
     v.integer("samples_per_batch", samples_per_batch, between(1, 64), "parallelism factor N");
-    v.number("min_sample_distance", min_sample_distance, at_least(0), "sample filter (0: stride)");
+    v.number("min_sample_distance", min_sample_distance, between(0, 1e6),
+             "sample filter (0: stride)");
     v.section("features", features);
     v.section("node_grid", node_grid);
     v.section("obstacle_grid", obstacle_grid);

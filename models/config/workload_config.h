@@ -19,12 +19,12 @@ struct WorkloadConfig {
   template <class V>
   void visit(V& v) {
     v.text("tasks_file", tasks_file, {}, "task-set JSON to read (empty: generate)");
-    v.number("workspace", workspace, above(0), "drone workspace cube side");
+    v.number("workspace", workspace, {0, 1e5, false}, "drone workspace cube side");
     v.integer("obstacles", obstacles, between(0, 100000), "obstacles per task");
-    v.integer("tasks", tasks, between(1, 1000000), "tasks to generate");
+    v.integer("tasks", tasks, between(1, 100000), "tasks to generate");
     v.integer("seed", seed, between(0, 9.0e15), "generator seed");
     v.flag("axis_aligned", axis_aligned, "obstacles without rotation");
-    v.integer("max_tries", max_tries, between(1, 1e9), "draws before giving up on a start/goal");
+    v.integer("max_tries", max_tries, between(1, 1e7), "draws before giving up on a start/goal");
   }
 };
 

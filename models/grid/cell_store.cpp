@@ -4,8 +4,13 @@ namespace scalempa {
 
 InsertStatus DenseCellStore::insert(const CellKey& cell, std::uint32_t id, MemoryCost* cost) {
   if (cost) ++cost->probes;  // a dense grid is indexed directly: one access
+  if (handle_.size() >= static_cast<std::size_t>(kMaxDenseCells) && !handle_.count(cell))
+    return InsertStatus::kGridFull;
   auto [it, added] = handle_.emplace(cell, static_cast<int>(cells_.size()));
-  if (added) cells_.emplace_back();
+  if (added) {
+    cells_.emplace_back();
+    keys_.push_back(cell);
+  }
   cells_[static_cast<std::size_t>(it->second)].push_back(id);
   return InsertStatus::kOk;
 }

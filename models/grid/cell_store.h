@@ -22,6 +22,8 @@ class CellStore {
   // Appends the cell's IDs in insertion order.
   virtual void ids(int handle, std::vector<std::uint32_t>& out, MemoryCost* cost) const = 0;
   virtual int occupied() const = 0;
+  // Appends every non-empty cell (in no particular order).
+  virtual void occupied_cells(std::vector<CellKey>& out) const = 0;
   virtual double load_factor() const = 0;
   // Re-creates the store with `entries` entries (hash grid; a dense store ignores it).
   virtual InsertStatus resize(int entries, MemoryCost* cost) = 0;
@@ -47,6 +49,7 @@ class HashCellStore : public CellStore {
         handle, [&out](std::uint32_t id) { out.push_back(id); }, cost);
   }
   int occupied() const override { return grid_.occupied(); }
+  void occupied_cells(std::vector<CellKey>& out) const override { grid_.occupied_cells(out); }
   double load_factor() const override { return grid_.load_factor(); }
   InsertStatus resize(int entries, MemoryCost* cost) override {
     return grid_.resize(entries, cost);
@@ -57,6 +60,10 @@ class HashCellStore : public CellStore {
  private:
   HashGrid grid_;
 };
+
+// The dense store stands for a grid of one entry per logical cell; it holds at most this many
+// occupied cells (then it is full, like a hash grid), so no input can exhaust the host's memory.
+inline constexpr int kMaxDenseCells = 1 << 24;
 
 class DenseCellStore : public CellStore {
  public:
@@ -70,6 +77,9 @@ class DenseCellStore : public CellStore {
     out.insert(out.end(), c.begin(), c.end());
   }
   int occupied() const override { return static_cast<int>(cells_.size()); }
+  void occupied_cells(std::vector<CellKey>& out) const override {
+    out.insert(out.end(), keys_.begin(), keys_.end());
+  }
   double load_factor() const override { return 1.0; }
   InsertStatus resize(int, MemoryCost*) override { return InsertStatus::kOk; }
   int entries() const override { return occupied(); }
@@ -82,6 +92,7 @@ class DenseCellStore : public CellStore {
   };
   std::unordered_map<CellKey, int, KeyHash> handle_;
   std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<CellKey> keys_;
 };
 
 }  // namespace scalempa

@@ -83,6 +83,11 @@ class HashGrid {
   template <class F>
   void for_each_id(int entry, F&& f, MemoryCost* cost) const;
 
+  // Appends the tag of every occupied entry, in table order.
+  void occupied_cells(std::vector<CellKey>& out) const {
+    for (std::size_t e = 0; e < count_.size(); ++e)
+      if (count_[e] >= 0) out.push_back(tag_[e]);
+  }
   // Empties the grid (and gives its chunks back to the Linked Memory).
   void clear();
   // Re-creates the table with `entries` entries and re-inserts every stored (cell, id). Returns

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace scalempa {
 
@@ -98,6 +99,25 @@ void MultiResGrid::read_cell(const CellKey& cell, int level, GridLookup& out) co
   out.accesses.push_back(a);
 }
 
+namespace {
+
+// Most cells one lookup reads before it turns to the list of occupied cells (which gives the same
+// candidates in the same order): a query in a huge, sparsely explored region stays bounded.
+constexpr std::int64_t kEnumerationBudget = 1 << 16;
+
+int manhattan(const CellKey& a, const CellKey& b) {
+  int d = 0;
+  for (int i = 0; i < a.dims; ++i) d += std::abs(a[i] - b[i]);
+  return d;
+}
+
+}  // namespace
+
+void MultiResGrid::read_occupied(const std::vector<CellKey>& cells, int level,
+                                 GridLookup& out) const {
+  for (const CellKey& c : cells) read_cell(c, level, out);
+}
+
 void MultiResGrid::nearest_candidates(const Config& q, GridLookup& out) const {
   out.clear();
   const int l = selected_;
@@ -110,9 +130,11 @@ void MultiResGrid::nearest_candidates(const Config& q, GridLookup& out) const {
   int max_ring = 0;
   for (int i = 0; i < center.dims; ++i) max_ring += std::max(center[i] - lo[i], hi[i] - center[i]);
   // Cells at exactly Manhattan distance k from `center`, inside [lo, hi], in lexicographic order
-  // of their offsets.
+  // of their offsets. Stops early (`over`) once the budget of cells is spent.
   CellKey cell = center;
+  bool over = false;
   std::function<void(int, int)> ring = [&](int dim, int remaining) {
+    if (over) return;
     if (dim == center.dims - 1) {
       for (int sign : {-1, 1}) {
         const int c = center[dim] + sign * remaining;
@@ -123,9 +145,10 @@ void MultiResGrid::nearest_candidates(const Config& q, GridLookup& out) const {
         if (remaining == 0) break;
       }
       cell[dim] = center[dim];
+      over = static_cast<std::int64_t>(out.accesses.size()) > kEnumerationBudget;
       return;
     }
-    for (int o = -remaining; o <= remaining; ++o) {
+    for (int o = -remaining; o <= remaining && !over; ++o) {
       const int c = center[dim] + o;
       if (c < lo[dim] || c > hi[dim]) continue;
       cell[dim] = c;
@@ -133,7 +156,23 @@ void MultiResGrid::nearest_candidates(const Config& q, GridLookup& out) const {
     }
     cell[dim] = center[dim];
   };
-  for (int k = 1; k <= max_ring && out.candidates.empty(); ++k) ring(0, k);
+  for (int k = 1; k <= max_ring && out.candidates.empty() && !over; ++k) ring(0, k);
+  if (!over) return;
+  // The first ring with nodes, from the occupied cells: those nearest to `center` in Manhattan
+  // distance, in the ring's order (lexicographic in their offsets, as cell coordinates).
+  std::vector<CellKey> cells;
+  levels_[static_cast<std::size_t>(l)].store->occupied_cells(cells);
+  int nearest = std::numeric_limits<int>::max();
+  for (const CellKey& c : cells) nearest = std::min(nearest, manhattan(c, center));
+  std::vector<CellKey> ring_cells;
+  for (const CellKey& c : cells)
+    if (manhattan(c, center) == nearest) ring_cells.push_back(c);
+  std::sort(ring_cells.begin(), ring_cells.end(), [](const CellKey& a, const CellKey& b) {
+    return std::lexicographical_compare(a.c.begin(), a.c.begin() + a.dims, b.c.begin(),
+                                        b.c.begin() + b.dims);
+  });
+  out.clear();
+  read_occupied(ring_cells, l, out);
 }
 
 void MultiResGrid::range_candidates(const Config& q, double r, GridLookup& out) const {
@@ -142,10 +181,31 @@ void MultiResGrid::range_candidates(const Config& q, double r, GridLookup& out) 
   const CellKey lo_box = cell_at(box_min_, l), hi_box = cell_at(box_max_, l);
   CellKey lo = cell_at(q - Config::Constant(q.size(), r), l);
   CellKey hi = cell_at(q + Config::Constant(q.size(), r), l);
+  double count = 1;
   for (int i = 0; i < lo.dims; ++i) {
     lo[i] = std::max(lo[i], lo_box[i]);
     hi[i] = std::min(hi[i], hi_box[i]);
     if (lo[i] > hi[i]) return;  // the box misses the explored region: no node can be near
+    count *= static_cast<double>(hi[i]) - lo[i] + 1;
+  }
+  const CellStore& store = *levels_[static_cast<std::size_t>(l)].store;
+  if (count > kEnumerationBudget && count > store.occupied()) {
+    // The occupied cells inside [lo, hi], in the enumeration's order (dimension 0 fastest).
+    std::vector<CellKey> cells, inside;
+    store.occupied_cells(cells);
+    for (const CellKey& c : cells) {
+      bool in = true;
+      for (int i = 0; i < c.dims && in; ++i) in = c[i] >= lo[i] && c[i] <= hi[i];
+      if (in) inside.push_back(c);
+    }
+    std::sort(inside.begin(), inside.end(), [](const CellKey& a, const CellKey& b) {
+      for (int i = a.dims - 1; i >= 0; --i) {
+        if (a[i] != b[i]) return a[i] < b[i];
+      }
+      return false;
+    });
+    read_occupied(inside, l, out);
+    return;
   }
   CellKey cell = lo;
   for (;;) {

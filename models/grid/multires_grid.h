@@ -75,6 +75,7 @@ class MultiResGrid {
   // Nodes per cell of `level` over the explored region's AABB.
   double density(int level) const;
   void read_cell(const CellKey& cell, int level, GridLookup& out) const;
+  void read_occupied(const std::vector<CellKey>& cells, int level, GridLookup& out) const;
 
   Config lower_, upper_;
   NodeGridConfig config_;

@@ -13,6 +13,9 @@
 
 namespace scalempa {
 
+// Most cells one lookup enumerates before it turns to the list of occupied cells.
+inline constexpr double kEnumerationBudget = 1 << 16;
+
 class ObstacleGrid {
  public:
   ObstacleGrid(const std::vector<Obb>& obstacles, const ObstacleGridConfig& config, double cell,
@@ -21,7 +24,9 @@ class ObstacleGrid {
   // False if the Grid or Linked Memory filled up while the obstacles were stored.
   bool ok() const { return ok_; }
   double cell() const { return cell_; }
-  // The cells `box` overlaps, x fastest.
+  // The cells `box` overlaps within the obstacles' bounding box (cells outside it are empty), x
+  // fastest. A box over more than kEnumerationBudget cells gets only its occupied cells, in the
+  // same order: the same obstacles, without a walk over millions of empty cells.
   void cells_of(const Aabb& box, std::vector<CellKey>& out) const;
   // Looks one cell up, appending its obstacle IDs.
   CellAccess read(const CellKey& cell, std::vector<std::uint32_t>& out) const;
@@ -36,6 +41,7 @@ class ObstacleGrid {
   std::unique_ptr<LinkedMemory> linked_;
   std::unique_ptr<CellStore> store_;
   Aabb bounds_;
+  std::vector<CellKey> occupied_;  // every cell holding an obstacle, z slowest, x fastest
   bool ok_ = true;
 };
 

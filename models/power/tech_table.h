@@ -21,6 +21,18 @@ namespace scalempa {
 inline constexpr double kUnsetFigure = std::numeric_limits<double>::quiet_NaN();
 inline constexpr const char* kDefaultTech = "28nm";
 
+// Upper bounds of the figures, generous by orders of magnitude for any CMOS node, that keep every
+// product of a figure and an activity count finite.
+inline Range energy_range() {
+  return between(0, 1e6);
+}  // pJ per action (1 uJ)
+inline Range area_range() {
+  return between(0, 1e12);
+}  // um^2 (1 m^2)
+inline Range leakage_range() {
+  return between(0, 1e9);
+}  // uW (1 kW)
+
 // False for a figure the file left out.
 inline bool given(double figure) {
   return !std::isnan(figure);
@@ -36,9 +48,9 @@ struct LogicPrimitive {
   bool complete() const;
   template <class V>
   void visit(V& v) {
-    v.number("energy_pj", energy_pj, at_least(0), "energy per operation (pJ)");
-    v.number("area_um2", area_um2, at_least(0), "area per instance (um^2)");
-    v.number("leakage_uw", leakage_uw, at_least(0), "leakage per instance (uW)");
+    v.number("energy_pj", energy_pj, energy_range(), "energy per operation (pJ)");
+    v.number("area_um2", area_um2, area_range(), "area per instance (um^2)");
+    v.number("leakage_uw", leakage_uw, leakage_range(), "leakage per instance (uW)");
     v.text("source", source, {}, "where the figures come from");
     v.check(given(energy_pj), "energy_pj", "missing (a technology table has no defaults)");
     v.check(given(area_um2), "area_um2", "missing (a technology table has no defaults)");
@@ -60,11 +72,11 @@ struct SequentialPrimitive {
   bool complete() const;
   template <class V>
   void visit(V& v) {
-    v.number("write_pj", write_pj, at_least(0), "energy per write / push / LFSR step (pJ)");
-    v.number("read_pj", read_pj, at_least(0), "energy per read / pop (pJ)");
-    v.number("clock_pj", clock_pj, at_least(0), "clock energy per cycle (pJ)");
-    v.number("area_um2", area_um2, at_least(0), "area (um^2)");
-    v.number("leakage_uw", leakage_uw, at_least(0), "leakage (uW)");
+    v.number("write_pj", write_pj, energy_range(), "energy per write / push / LFSR step (pJ)");
+    v.number("read_pj", read_pj, energy_range(), "energy per read / pop (pJ)");
+    v.number("clock_pj", clock_pj, energy_range(), "clock energy per cycle (pJ)");
+    v.number("area_um2", area_um2, area_range(), "area (um^2)");
+    v.number("leakage_uw", leakage_uw, leakage_range(), "leakage (uW)");
     v.text("source", source, {}, "where the figures come from");
     const char* none = "missing (a technology table has no defaults)";
     v.check(given(write_pj), "write_pj", none);
@@ -88,12 +100,12 @@ struct SramRow {
 
   template <class V>
   void visit(V& v) {
-    v.number("capacity_kb", capacity_kb, above(0), "macro capacity (KB)");
-    v.number("width_bits", width_bits, above(0), "word width (bits)");
-    v.number("read_pj", read_pj, at_least(0), "energy per read (pJ)");
-    v.number("write_pj", write_pj, at_least(0), "energy per write (pJ)");
-    v.number("leakage_uw", leakage_uw, at_least(0), "leakage per macro (uW)");
-    v.number("area_um2", area_um2, at_least(0), "area per macro (um^2)");
+    v.number("capacity_kb", capacity_kb, {0, 1e6, false}, "macro capacity (KB)");
+    v.number("width_bits", width_bits, between(1, 4096), "word width (bits)");
+    v.number("read_pj", read_pj, energy_range(), "energy per read (pJ)");
+    v.number("write_pj", write_pj, energy_range(), "energy per write (pJ)");
+    v.number("leakage_uw", leakage_uw, leakage_range(), "leakage per macro (uW)");
+    v.number("area_um2", area_um2, area_range(), "area per macro (um^2)");
     v.text("source", source, {}, "where the figures come from");
     const char* none = "missing (a technology table has no defaults)";
     v.check(given(capacity_kb), "capacity_kb", none);
@@ -116,11 +128,13 @@ struct SramOrganisation {
 
   template <class V>
   void visit(V& v) {
-    v.number("max_width_bits", max_width_bits, above(0), "widest macro word (bits)");
-    v.number("max_macro_kb", max_macro_kb, above(0), "largest macro (KB)");
+    v.number("max_width_bits", max_width_bits, between(1, 4096), "widest macro word (bits)");
+    v.number("max_macro_kb", max_macro_kb, between(0.0625, 1e6), "largest macro (KB)");
     v.text("source", source, {}, "where the limits come from");
     const char* none = "missing (a technology table has no defaults)";
     v.check(given(max_width_bits), "max_width_bits", none);
+    v.check(!given(max_width_bits) || max_width_bits == std::floor(max_width_bits),
+            "max_width_bits", "expected a whole number of bits");
     v.check(given(max_macro_kb), "max_macro_kb", none);
     v.check(!source.empty(), "source", "missing: say where the limits come from, or 'assumption'");
   }
@@ -144,9 +158,9 @@ struct TechTable {
     v.check(!name.empty(), "name",
             "a technology table needs a name (to override entries of the default table, name it "
             "first: architecture.tech: 28nm)");
-    v.number("node_nm", node_nm, above(0), "process node (nm)");
-    v.number("voltage", voltage, above(0), "supply voltage (V)");
-    v.number("clock_mhz", clock_mhz, above(0), "clock the figures assume (MHz)");
+    v.number("node_nm", node_nm, {0, 1e4, false}, "process node (nm)");
+    v.number("voltage", voltage, {0, 100, false}, "supply voltage (V)");
+    v.number("clock_mhz", clock_mhz, {0, 1e5, false}, "clock the figures assume (MHz)");
     const char* none = "missing (a technology table has no defaults)";
     v.check(given(node_nm), "node_nm", none);
     v.check(given(voltage), "voltage", none);

@@ -9,14 +9,23 @@
 
 namespace scalempa {
 
+// Lengths of a robot description (m, or workspace units for the drone) and angles (rad): wide
+// enough for any real robot, narrow enough that kinematics and grids stay finite and bounded.
+inline Range length_range() {
+  return between(-1000, 1000);
+}
+inline Range angle_range() {
+  return between(-100, 100);
+}
+
 struct PoseSpec {
   std::vector<double> xyz{0, 0, 0};
   std::vector<double> rpy{0, 0, 0};  // fixed-axis roll, pitch, yaw as in URDF
 
   template <class V>
   void visit(V& v) {
-    v.numbers("xyz", xyz, 3, Range{}, "translation");
-    v.numbers("rpy", rpy, 3, Range{}, "roll, pitch, yaw (rad)");
+    v.numbers("xyz", xyz, 3, length_range(), "translation");
+    v.numbers("rpy", rpy, 3, angle_range(), "roll, pitch, yaw (rad)");
   }
 };
 
@@ -25,10 +34,10 @@ struct DhSpec {
 
   template <class V>
   void visit(V& v) {
-    v.number("d", d, Range{}, "offset along the previous z");
-    v.number("a", a, Range{}, "length along the new x");
-    v.number("alpha", alpha, Range{}, "twist about the new x (rad)");
-    v.number("theta_offset", theta_offset, Range{}, "added to the joint angle (rad)");
+    v.number("d", d, length_range(), "offset along the previous z");
+    v.number("a", a, length_range(), "length along the new x");
+    v.number("alpha", alpha, angle_range(), "twist about the new x (rad)");
+    v.number("theta_offset", theta_offset, angle_range(), "added to the joint angle (rad)");
   }
 };
 
@@ -43,9 +52,10 @@ struct JointSpec {
   void visit(V& v) {
     v.text("name", name, {}, "joint name");
     v.section("origin", origin);
-    v.numbers("axis", axis, 3, Range{}, "rotation axis in the joint frame");
+    v.numbers("axis", axis, 3, between(-1e3, 1e3), "rotation axis in the joint frame");
     v.section("dh", dh);
-    v.numbers("limits", limits, 2, Range{-100, 100}, "lower and upper limit (rad)");
+    v.numbers("limits", limits, 2, between(-4 * 3.141592653589793, 4 * 3.141592653589793),
+              "lower and upper limit (rad; at most two turns either way)");
     v.check(limits.size() == 2 && limits[0] < limits[1], "limits",
             "lower limit must be below upper");
     v.check(axis.size() == 3 && axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2] > 1e-12,
@@ -61,7 +71,7 @@ struct LinkPointSpec {
   template <class V>
   void visit(V& v) {
     v.integer("frame", frame, between(0, 64), "frame index (0 base, i after joint i, n+1 tool)");
-    v.numbers("offset", offset, 3, Range{}, "point in that frame");
+    v.numbers("offset", offset, 3, length_range(), "point in that frame");
   }
 };
 
@@ -78,7 +88,8 @@ struct LinkSpec {
     v.text("name", name, {}, "link name");
     v.section("from", from);
     v.section("to", to);
-    v.number("radius", radius, above(0), "half width of the box and padding past the ends");
+    v.number("radius", radius, between(1e-4, 1000),
+             "half width of the box and padding past the ends");
   }
 };
 
@@ -87,7 +98,7 @@ struct BlockSpec {
 
   template <class V>
   void visit(V& v) {
-    v.numbers("size", size, 3, above(0), "full size along x, y, z");
+    v.numbers("size", size, 3, between(1e-4, 1e5), "full size along x, y, z");
   }
 };
 
@@ -97,8 +108,8 @@ struct BoxSpec {
 
   template <class V>
   void visit(V& v) {
-    v.numbers("center", center, 3, Range{}, "box centre");
-    v.numbers("half_extents", half_extents, 3, at_least(0), "half extents (all 0: no box)");
+    v.numbers("center", center, 3, length_range(), "box centre");
+    v.numbers("half_extents", half_extents, 3, between(0, 1000), "half extents (all 0: no box)");
   }
 };
 
@@ -116,11 +127,11 @@ struct EnvironmentSpec {
   void visit(V& v) {
     v.text("placement", placement, {"workspace", "reach"}, "where obstacle centres are drawn");
     v.list("blocks", blocks);
-    v.numbers("size_range", size_range, 2, above(0), "full obstacle size range");
+    v.numbers("size_range", size_range, 2, between(1e-4, 1000), "full obstacle size range");
     v.section("keep_out", keep_out);
-    v.number("reach", reach, at_least(0), "radius of the placement ball around frame 1");
-    v.number("min_z", min_z, Range{}, "lowest obstacle centre height");
-    v.number("clearance", clearance, at_least(0), "start/goal distance from obstacles");
+    v.number("reach", reach, between(0, 1000), "radius of the placement ball around frame 1");
+    v.number("min_z", min_z, between(-1e9, 1e9), "lowest obstacle centre height");
+    v.number("clearance", clearance, between(0, 1e4), "start/goal distance from obstacles");
     v.check(size_range.size() == 2 && size_range[0] <= size_range[1], "size_range",
             "minimum size must not exceed maximum");
   }
@@ -142,7 +153,8 @@ struct RobotSpec {
     v.text("name", name, {}, "robot name");
     v.text("kind", kind, {"drone", "serial"}, "drone: translated box; serial: revolute arm");
     v.text("convention", convention, {"urdf", "dh"}, "how joints are given");
-    v.numbers("body_half_extents", body_half_extents, 3, above(0), "drone body half size");
+    v.numbers("body_half_extents", body_half_extents, 3, between(1e-4, 1e5),
+              "drone body half size");
     v.section("base", base);
     v.list("joints", joints);
     v.section("tool", tool);

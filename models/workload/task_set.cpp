@@ -1,5 +1,6 @@
 #include "models/workload/task_set.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -7,6 +8,7 @@
 #include "models/robot/robot.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_text.h"
 
 namespace scalempa {
 namespace {
@@ -79,13 +81,24 @@ class Reader {
   std::string file_;
 };
 
+// The line (from 1) of the byte at 1-based `byte` of `text`.
+int line_at(const std::string& text, std::size_t byte) {
+  const std::size_t end = std::min(byte, text.size());
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
+}
+
 Obb read_obb(const Reader& r, const Json& o, const std::string& path) {
   Obb b;
   const auto c = r.numbers(r.field(o, path, "center"), path + ".center", 3);
   const auto h = r.numbers(r.field(o, path, "half_extents"), path + ".half_extents", 3);
   b.center = Vec3(c[0], c[1], c[2]);
   b.half_extents = Vec3(h[0], h[1], h[2]);
-  if ((b.half_extents.array() <= 0).any()) r.fail(path + ".half_extents", "must all be > 0");
+  // Bounds in the units of the config's lengths (robot_spec.h), so that grids over the obstacles
+  // stay bounded.
+  if ((b.center.array().abs() > 1e6).any()) r.fail(path + ".center", "must be within +-1e6");
+  if ((b.half_extents.array() <= 0).any() || (b.half_extents.array() > 1e5).any())
+    r.fail(path + ".half_extents", "must all be > 0 and at most 1e5");
   const Json& rot = r.field(o, path, "rotation");
   const std::string rp = path + ".rotation";
   std::vector<double> m;
@@ -148,7 +161,7 @@ nlohmann::ordered_json to_json(const TaskSet& set) {
 }
 
 void save_task_set(const TaskSet& set, const std::string& path) {
-  write_file_atomically(path, to_json(set).dump(1) + "\n");
+  write_file_atomically(path, json_text(to_json(set), 1));
 }
 
 TaskSet load_task_set(const std::string& path) {
@@ -157,7 +170,18 @@ TaskSet load_task_set(const std::string& path) {
   try {
     root = Json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": malformed JSON: " + e.what());
+    throw InputError(path + ":" + std::to_string(line_at(text, e.byte)) +
+                     ": malformed JSON: " + e.what());
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double (1e999): nlohmann names the literal, not where it is.
+    const std::string what = e.what();
+    const auto open = what.find('\''), close = what.rfind('\'');
+    std::size_t at = std::string::npos;
+    if (open != std::string::npos && close > open)
+      at = text.find(what.substr(open + 1, close - open - 1));
+    throw InputError(path +
+                     (at == std::string::npos ? "" : ":" + std::to_string(line_at(text, at + 1))) +
+                     ": malformed JSON: a number is too large for a double (" + what + ")");
   }
   const Reader r(path);
   if (!root.is_object()) r.fail("(top)", "expected a JSON object");
@@ -175,6 +199,8 @@ TaskSet load_task_set(const std::string& path) {
   set.robot = robot.get<std::string>();
   const Json& s = r.field(root, "", "setting");
   set.setting.workspace = r.number(r.field(s, "setting", "workspace"), "setting.workspace");
+  if (set.setting.workspace < 0 || set.setting.workspace > 1e5)
+    r.fail("setting.workspace", "expected 0 to 1e5 (as workload.workspace)");
   constexpr double kMaxInt = std::numeric_limits<int>::max();
   constexpr double kMaxSeed = 9007199254740991.0;  // 2^53 - 1
   set.setting.obstacles =
@@ -189,6 +215,7 @@ TaskSet load_task_set(const std::string& path) {
   }
   const Json& tasks = r.field(root, "", "tasks");
   if (!tasks.is_array() || tasks.empty()) r.fail("tasks", "expected a non-empty list of tasks");
+  if (tasks.size() > 100000) r.fail("tasks", "more than 100000 tasks (as workload.tasks)");
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const std::string tp = "tasks." + std::to_string(i);
     const Json& tj = tasks[i];
@@ -197,6 +224,7 @@ TaskSet load_task_set(const std::string& path) {
                              : static_cast<int>(i);
     const Json& obs = r.field(tj, tp, "obstacles");
     if (!obs.is_array()) r.fail(tp + ".obstacles", "expected a list");
+    if (obs.size() > 100000) r.fail(tp + ".obstacles", "more than 100000 obstacles");
     for (std::size_t k = 0; k < obs.size(); ++k) {
       t.obstacles.push_back(read_obb(r, obs[k], tp + ".obstacles." + std::to_string(k)));
     }

@@ -261,7 +261,7 @@ TEST_F(ConfigTest, WrongTypeNamesKey) {
 
 TEST_F(ConfigTest, OutOfRangeNamesKey) {
   std::string f = write("r1.yaml", "robot: drone\nplanner:\n  stride: -2\n");
-  EXPECT_HAS(load_error(f), f + ":3: planner.stride: value -2 is out of range (> 0)");
+  EXPECT_HAS(load_error(f), f + ":3: planner.stride: value -2 is out of range ([1e-06, 1e+06])");
   f = write("r2.yaml", "robot: drone\nplanner:\n  goal_bias: 1.5\n");
   EXPECT_HAS(load_error(f), f + ":3: planner.goal_bias: value 1.5 is out of range ([0, 1])");
   f = write("r3.yaml", "robot: drone\nworkload:\n  tasks: 0\n");

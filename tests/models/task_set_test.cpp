@@ -1,6 +1,7 @@
 // Task generation (determinism, obstacle placement, valid starts and goals), the task-set file's
 // round trip and its error messages, and validate_tasks.
 #include <unistd.h>
+#include <cctype>
 
 #include <filesystem>
 #include <fstream>
@@ -264,9 +265,14 @@ class TaskFileTest : public ::testing::Test {
     try {
       load_task_set(path);
     } catch (const InputError& e) {
+      // "FILE: key: what", or "FILE:LINE: malformed JSON: ..." where the parser knows the line.
       const std::string m = e.what();
-      EXPECT_EQ(m.rfind(path + ": ", 0), 0u) << m;
-      return m.substr(path.size() + 2);
+      EXPECT_EQ(m.rfind(path + ":", 0), 0u) << m;
+      std::size_t rest = path.size() + 1;
+      while (rest < m.size() && std::isdigit(static_cast<unsigned char>(m[rest]))) ++rest;
+      if (rest < m.size() && m[rest] == ':') ++rest;
+      EXPECT_EQ(m.compare(rest, 1, " "), 0) << m;
+      return m.substr(rest + 1);
     }
     ADD_FAILURE() << "expected an InputError for " << text.substr(0, 200);
     return "";
@@ -323,7 +329,8 @@ TEST_F(TaskFileTest, ErrorsNameFileAndKey) {
 
   j = good_;
   j["tasks"][1]["obstacles"][0]["half_extents"] = {0.1, -0.2, 0.1};
-  EXPECT_EQ(error_of(j.dump()), "tasks.1.obstacles.0.half_extents: must all be > 0");
+  EXPECT_EQ(error_of(j.dump()),
+            "tasks.1.obstacles.0.half_extents: must all be > 0 and at most 1e5");
 
   j = good_;
   j["tasks"][0]["obstacles"][0]["center"] = {0.1, 0.2};
