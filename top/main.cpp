@@ -1,5 +1,6 @@
 // scalempa: the command-line program. Bad input of any kind ends in one error line on stderr and
 // exit status 2.
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include "models/util/input_error.h"
+#include "models/util/output_files.h"
 #include "top/cli/commands.h"
 
 namespace {
@@ -23,7 +25,7 @@ const std::map<std::string, Command>& commands() {
         "gen-tasks --robot NAME [--workspace SIDE] --obstacles M --tasks N --seed S --out FILE "
         "[--axis-aligned] [--max-tries K]"}},
       {"check-config",
-       {scalempa::cmd_check_config, "check-config CONFIG [--set key.path=value ...]"}},
+       {scalempa::cmd_check_config, "check-config CONFIG [--set key.path=value ...] [--keys]"}},
       {"run",
        {scalempa::cmd_run,
         "run CONFIG [--tasks FILE] --report FILE [--vcd FILE] [--trace FILE] "
@@ -57,23 +59,28 @@ extern "C" int sc_main(int, char**) {
 
 int main(int argc, char** argv) {
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
+  scalempa::remove_outputs_on_signals();
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
     usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;
   }
   const auto it = commands().find(argv[1]);
   if (it == commands().end()) {
-    std::cerr << "scalempa: error: unknown command '" << argv[1] << "'\n";
+    std::cerr << "scalempa: error: unknown command '" << scalempa::one_line(argv[1]) << "'\n";
     usage(std::cerr);
     return 2;
   }
   try {
     return it->second.run(argc, argv);
   } catch (const scalempa::InputError& e) {
-    std::cerr << "scalempa: error: " << e.what() << "\n";
+    std::cerr << "scalempa: error: " << scalempa::one_line(e.what()) << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "scalempa: internal error: out of memory (a bound that should have rejected the "
+                 "input is missing: please report it)\n";
+    return 3;
   } catch (const std::exception& e) {
-    std::cerr << "scalempa: internal error: " << e.what() << "\n";
+    std::cerr << "scalempa: internal error: " << scalempa::one_line(e.what()) << "\n";
     return 3;
   }
 }

@@ -251,16 +251,26 @@ PlanResult OmplPlanner::plan(const Task& task, const PlanOptions& /*options*/) {
   const std::int64_t refine = config_.refine_iterations;
   const CountingRrtStar* p = planner.get();
   const ob::OptimizationObjective* obj = objective.get();
-  const ob::PlannerTerminationCondition ptc([p, obj, cap, refine, &first_solution] {
-    const std::int64_t it = p->numIterations();
-    if (first_solution < 0 && obj->isFinite(p->bestCost())) first_solution = it;
-    if (first_solution >= 0 && it - first_solution >= refine) return true;
-    return it >= cap;
-  });
+  const double time_limit = config_.time_limit_s;
+  const auto started = std::chrono::steady_clock::now();
+  bool timed_out = false;
+  const ob::PlannerTerminationCondition ptc(
+      [p, obj, cap, refine, &first_solution, time_limit, started, &timed_out] {
+        const std::int64_t it = p->numIterations();
+        if (time_limit > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >=
+                time_limit) {
+          timed_out = true;
+          return true;
+        }
+        if (first_solution < 0 && obj->isFinite(p->bestCost())) first_solution = it;
+        if (first_solution >= 0 && it - first_solution >= refine) return true;
+        return it >= cap;
+      });
   const ob::PlannerStatus status = planner->solve(ptc);
 
   result.success = status == ob::PlannerStatus::EXACT_SOLUTION;
-  result.termination = result.success ? "solved" : "iteration_cap";
+  result.termination = timed_out ? "time_limit" : result.success ? "solved" : "iteration_cap";
   if (result.success) {
     const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
     for (std::size_t k = 0; k < path->getStateCount(); ++k) {

@@ -21,7 +21,7 @@ struct PlanOptions {
 struct PlanResult {
   int task_id = 0;
   bool success = false;
-  std::string termination;   // solved | iteration_cap | memory_full
+  std::string termination;   // solved | iteration_cap | memory_full | time_limit
   std::vector<Config> path;  // start ... goal
   double path_cost = 0;
   std::int64_t iterations = 0;

@@ -29,10 +29,20 @@ RrtKernel::RrtKernel(const PlannerConfig& config, const Robot& robot, const Task
       origin_(robot.lower()),
       filter_cell_(config.node_grid.cell(config.stride)) {
   tree_.add(task.start, -1, 0);
+  if (config.time_limit_s > 0) {
+    has_deadline_ = true;
+    deadline_ = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(config.time_limit_s));
+  }
 }
 
 bool RrtKernel::finished() const {
-  if (memory_full_ || stats_.iterations >= config_.max_iterations) return true;
+  if (memory_full_ || stats_.iterations >= config_.max_iterations || timed_out_) return true;
+  if (has_deadline_ && std::chrono::steady_clock::now() >= deadline_) {
+    timed_out_ = true;
+    return true;
+  }
   return first_solution_ >= 0 && stats_.iterations - first_solution_ >= config_.refine_iterations;
 }
 
@@ -189,7 +199,10 @@ PlanResult RrtKernel::result(double wall_ms) const {
     }
   }
   r.success = best >= 0;
-  r.termination = memory_full_ ? "memory_full" : r.success ? "solved" : "iteration_cap";
+  r.termination = memory_full_ ? "memory_full"
+                  : timed_out_ ? "time_limit"
+                  : r.success  ? "solved"
+                               : "iteration_cap";
   if (r.success) {
     for (int id : tree_.path_to(best)) r.path.push_back(tree_.q(id));
     if ((tree_.q(best) - task_.goal).norm() > 0) r.path.push_back(task_.goal);

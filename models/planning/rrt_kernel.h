@@ -24,7 +24,10 @@
 //      earliest commits, the rest are discarded), one that is now an ancestor of x_new, or one
 //      whose gain is gone; then connect_goal (within goal_tolerance, over a free motion).
 // With N = 1 every step reduces to sequential RRT*. The search stops after the first solution
-// plus refine_iterations samples, at max_iterations, or when the caller reports a full memory.
+// plus refine_iterations samples, at max_iterations, when the caller reports a full memory, or
+// when the task has run planner.time_limit_s of host time (the one condition that depends on the
+// host: a task that ends `time_limit` is not reproducible, and its report says so).
+#include <chrono>
 #include <functional>
 #include <unordered_set>
 #include <vector>
@@ -108,6 +111,9 @@ class RrtKernel {
   std::unordered_set<int> rewired_;
   std::int64_t first_solution_ = -1;
   bool memory_full_ = false;
+  std::chrono::steady_clock::time_point deadline_;
+  bool has_deadline_ = false;
+  mutable bool timed_out_ = false;
 };
 
 }  // namespace scalempa

@@ -1,37 +1,35 @@
 #include "models/util/atomic_file.h"
 
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "models/util/input_error.h"
+#include "models/util/output_files.h"
 
 namespace scalempa {
+namespace {
+
+constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{1} << 30;
+
+}  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot open for writing: " + std::strerror(errno));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw InputError(path + ": write failed: " + std::strerror(errno));
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot rename the finished output into place: " + why);
-  }
+  OutputFiles out;
+  out.reserve(path);
+  out.write(path, content);
+  out.commit();
 }
 
 std::string read_file(const std::string& path) {
+  // Not a folder, a device or a pipe: /dev/zero would never end.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": cannot read: not a regular file");
+  if (std::filesystem::file_size(path, ec) > kMaxInputBytes)
+    throw InputError(path + ": cannot read: larger than 1 GiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read: " + std::strerror(errno));
   std::ostringstream ss;

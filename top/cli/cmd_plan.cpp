@@ -3,11 +3,13 @@
 #include <iostream>
 
 #include "models/planning/planner.h"
-#include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
-#include "models/workload/workload.h"
+#include "models/util/json_text.h"
+#include "models/util/output_files.h"
 #include "top/cli/args.h"
+#include "top/cli/checked_run.h"
 #include "top/cli/commands.h"
+#include "top/cli/progress.h"
 #include "top/report/plan_report.h"
 
 namespace scalempa {
@@ -18,23 +20,31 @@ int cmd_plan(int argc, char** argv) {
   if (args.positional().size() != 1) throw InputError("plan: expects one config file");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);
-  const RunConfig config = load_run_config(args.positional()[0], overrides);
+  const RunConfig config = load_checked_config(args.positional()[0], overrides);
   const std::string planner_name = args.get("--planner", "grid");
   const std::string report_path = args.required("--report");
-  const Workload workload = load_workload(config, args.get("--tasks"));
+  const Workload workload = load_checked_workload(config, args.get("--tasks"));
   auto planner = make_planner(planner_name, config.planner, workload.robot);
 
+  OutputFiles outputs;
+  outputs.reserve(report_path);
+  if (args.has("--csv")) outputs.reserve(args.get("--csv"));
   PlanOptions options;
   options.nn_check = args.has("--nn-check");
   options.record_batches = args.has("--csv");
   std::vector<PlanResult> results;
-  for (const Task& task : workload.tasks.tasks) results.push_back(planner->plan(task, options));
+  Progress progress("plan", static_cast<int>(workload.tasks.tasks.size()));
+  for (const Task& task : workload.tasks.tasks) {
+    results.push_back(planner->plan(task, options));
+    progress.update(static_cast<int>(results.size()));
+  }
 
   ReportOptions report_options;
   report_options.include_wall_time = !args.has("--no-wall-time");
   const auto report = plan_report("plan", planner_name, config, workload, results, report_options);
-  if (args.has("--csv")) write_file_atomically(args.get("--csv"), batch_csv(results));
-  write_file_atomically(report_path, report.dump(1) + "\n");
+  if (args.has("--csv")) outputs.write(args.get("--csv"), batch_csv(results));
+  outputs.write(report_path, json_text(report, 1));
+  outputs.commit();
   std::cout << plan_summary_text(report) << "  report: " << report_path << "\n";
   return 0;
 }

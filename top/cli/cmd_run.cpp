@@ -4,12 +4,13 @@
 #include <iostream>
 #include <limits>
 
-#include "models/power/power_model.h"
-#include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
-#include "models/workload/workload.h"
+#include "models/util/json_text.h"
+#include "models/util/output_files.h"
 #include "top/cli/args.h"
+#include "top/cli/checked_run.h"
 #include "top/cli/commands.h"
+#include "top/cli/progress.h"
 #include "top/report/run_report.h"
 #include "top/sim/accelerator.h"
 
@@ -49,35 +50,34 @@ int cmd_run(int argc, char** argv) {
   if (args.positional().size() != 1) throw InputError("run: expects one config file");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);
-  const RunConfig config = load_run_config(args.positional()[0], overrides);
+  const RunConfig config = load_checked_config(args.positional()[0], overrides);
   const std::string report_path = args.required("--report");
   const TraceWindow window = parse_window(args.get("--trace-window"));
-  const Workload workload = load_workload(config, args.get("--tasks"));
-  // A memory outside the technology table fails now, not after the simulation.
-  evaluate_area(build_design(config.architecture, config.planner), config.architecture.tech);
+  const Workload workload = load_checked_workload(config, args.get("--tasks"));
+
+  // Every output is reserved before the simulation, so a bad path fails now, not after it.
+  OutputFiles outputs;
+  outputs.reserve(report_path);
+  if (args.has("--trace")) outputs.reserve(args.get("--trace"));
+  SimOptions options;
+  // SystemC writes the VCD itself, into the reserved temporary (it appends ".vcd" to the name).
+  if (args.has("--vcd")) options.vcd_path = outputs.reserve(args.get("--vcd"), ".vcd");
+  Progress progress("run", static_cast<int>(workload.tasks.tasks.size()));
+  options.on_task_done = [&progress](int done) { progress.update(done); };
 
   TraceRecorder trace(args.has("--trace"), window);
-  SimOptions options;
-  // The VCD is written by SystemC itself, so it goes to a temporary name and is renamed after.
-  const std::string vcd = args.get("--vcd");
-  if (!vcd.empty()) options.vcd_path = vcd + ".partial.vcd";
   const SimRunResult sim = simulate(config, workload, trace, options);
-
-  ReportOptions report_options;
-  report_options.include_wall_time = !args.has("--no-wall-time");
-  const auto report = run_report(config, workload, sim, report_options);
   if (sim.deadlock) {
-    if (!vcd.empty()) std::remove(options.vcd_path.c_str());
     throw InputError(args.positional()[0] +
                      ": the simulated design deadlocked: " + sim.deadlock_report);
   }
+  ReportOptions report_options;
+  report_options.include_wall_time = !args.has("--no-wall-time");
+  const auto report = run_report(config, workload, sim, report_options);
   if (args.has("--trace"))
-    write_file_atomically(args.get("--trace"),
-                          trace.to_json(config.architecture.clock_mhz).dump() + "\n");
-  write_file_atomically(report_path, report.dump(1) + "\n");
-  if (!vcd.empty() && std::rename(options.vcd_path.c_str(), vcd.c_str()) != 0) {
-    throw InputError(vcd + ": cannot move the finished VCD into place");
-  }
+    outputs.write(args.get("--trace"), json_text(trace.to_json(config.architecture.clock_mhz)));
+  outputs.write(report_path, json_text(report, 1));
+  outputs.commit();
   std::cout << run_summary_text(report) << "  report: " << report_path << "\n";
   return 0;
 }

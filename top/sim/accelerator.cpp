@@ -79,6 +79,7 @@ void Accelerator::control() {
             .count());
     r.batch_cycles = task_->batch_cycles;
     results_.push_back(std::move(r));
+    if (on_task_done) on_task_done(static_cast<int>(results_.size()));
   }
   finished_ = true;
   sc_core::sc_stop();
@@ -126,6 +127,7 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
   // sc_stop() is how a finished run ends, and the VCD's timescale is ours: their notices are noise.
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
   Accelerator top("scalempa", config, workload, trace);
+  top.on_task_done = options.on_task_done;
   sc_core::sc_trace_file* vcd = nullptr;
   if (!options.vcd_path.empty()) {
     std::string base = options.vcd_path;

@@ -2,6 +2,7 @@
 // The ScaleMPA accelerator as one SystemC design: the netlist built from the config (memories,
 // FIFOs, the module variants it names) and a controller that runs the tasks one after another.
 // A task's latency is the simulated time from its start to its last commit.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,6 +57,7 @@ class Accelerator : public sc_core::sc_module {
 
   Netlist net;
   bool finished() const { return finished_; }
+  std::function<void(int)> on_task_done;
   // Registers FIFO occupancies, unit busy flags and the tree size with a VCD file.
   void trace_signals(sc_core::sc_trace_file* file);
   // Statistics of everything, and the results of the tasks done so far.
@@ -77,6 +79,8 @@ class Accelerator : public sc_core::sc_module {
 
 struct SimOptions {
   std::string vcd_path;  // empty: no VCD
+  // Called after each task with the number of tasks done (progress reports).
+  std::function<void(int)> on_task_done;
 };
 
 // Elaborates and runs the whole task set (once per process: SystemC elaborates once). A run that
