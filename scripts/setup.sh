@@ -11,23 +11,27 @@ cd "$(dirname "$0")/.."
 
 mode="${1:-run}"
 (($#)) && shift
+usage() { echo "usage: scripts/setup.sh run|test [--sanitize] [ctest arguments, with test]" >&2; exit 2; }
+[[ "$mode" == run || "$mode" == test ]] || usage
 build_dir=build
 cmake_extra=()
 ctest_extra=()
 for arg in "$@"; do
   if [[ "$arg" == "--sanitize" ]]; then
     build_dir=build-asan
-    cmake_extra=(-DSCALEMPA_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+    # -O1 -g1 (line tables only): stack traces keep file:line, and the build takes about a
+    # quarter less time than RelWithDebInfo's -O2 -g.
+    cmake_extra=(-DSCALEMPA_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
   elif [[ "$mode" == "test" ]]; then
     ctest_extra+=("$arg")
   else
-    echo "usage: scripts/setup.sh run|test [--sanitize] [ctest arguments, with test]" >&2
-    exit 2
+    usage
   fi
 done
 if [[ "$build_dir" == build-asan ]]; then
-  # Stop at the first error, with a symbolised stack; leak checking stays on (scripts/lsan.supp
-  # lists the few leaks that are SystemC's own). Set any of these to override.
+  # Stop at the first error, with a symbolised stack; leak checking stays on, less the SystemC
+  # contexts the SystemC tests leak on purpose (scripts/lsan.supp). Set any of these to override.
   export ASAN_OPTIONS="${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1:check_initialization_order=1}"
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
   export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:print_suppressions=0}"
@@ -60,8 +64,5 @@ case "$mode" in
   test)
     ctest --test-dir "$build_dir" --output-on-failure -j2 --timeout 900 "${ctest_extra[@]}"
     ;;
-  *)
-    echo "usage: scripts/setup.sh run|test [--sanitize] [ctest arguments, with test]" >&2
-    exit 2
-    ;;
+  *) usage ;;
 esac

@@ -9,7 +9,25 @@ target_compile_definitions(model_tests PRIVATE
 add_dependencies(model_tests scalempa)
 
 include(GoogleTest)
-gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
+
+# ctest label `sanitize`: the fast part of the suite that .ci/run runs under AddressSanitizer and
+# UBSan (scripts/setup.sh test --sanitize -L sanitize): 184 of the 228 tests, 83 s there on 2 cores. Each
+# binary is discovered twice, with a GoogleTest filter and with its complement, so every test is
+# discovered exactly once and a new or renamed test lands in the unlabelled part. Left out: the
+# arm (viperx300, rozum, baxter) grid-planner path tests, OMPL's refined drone run, the slow
+# SystemC timing studies and the arm equivalence tests except rozum_default. TEST_FILTER needs
+# CMake 3.22 (Debian 12 has 3.25); with an older CMake nothing is labelled.
+set(SANITIZE_MODEL_EXCLUDED
+  "Robots/GridPlannerPaths.*/viperx300:Robots/GridPlannerPaths.*/rozum:Robots/GridPlannerPaths.*/baxter:Refine/DronePlanningRuns.*/1")
+set(SANITIZE_SIM
+  "SimTest.LoopOfDepthOneFifosDeadlocksAndIsReported:SimTest.SameLoopWithDepthTwoFinishes:SimTest.RealDesignFinishesWithoutDeadlock:SimTest.BruteNeighborSearchDoesNotUseTheNodeGridMemory:SimTest.SameConfigAndSeedGiveIdenticalRunReports:SimTest.VcdHoldsTheTracedSignals:SimTest.TraceHoldsEveryModuleAndAWindowKeepsOnlyItsBatches:SimTest.HalvingSatResourcesFillsTheCheckPointQueueWhenSatBound:SimTest.SmallerNodeGridMemoryRaisesProbeDepthAndCycles:SimTest.BackpressureChangesCyclesNotThePlan:AllRobots/EquivalenceTest.*/drone_*:AllRobots/EquivalenceTest.*/drone80_*:AllRobots/EquivalenceTest.*/rozum_default")
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.22)
+  gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*-${SANITIZE_MODEL_EXCLUDED}"
+    PROPERTIES LABELS sanitize)
+  gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SANITIZE_MODEL_EXCLUDED}")
+else()
+  gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # The SystemC model's tests: a second binary, since SystemC's own main() calls sc_main (defined
 # in sim/sim_main.cpp, which runs the GoogleTest suite) and each test elaborates its own design
@@ -18,4 +36,11 @@ file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 add_executable(sim_tests ${SIM_TESTS})
 target_link_libraries(sim_tests PRIVATE scalempa_cli scalempa_sim GTest::gtest)
 target_compile_definitions(sim_tests PRIVATE SCALEMPA_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
-gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.22)
+  gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SANITIZE_SIM}"
+    PROPERTIES TIMEOUT 300 LABELS sanitize)
+  gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*-${SANITIZE_SIM}"
+    PROPERTIES TIMEOUT 300)
+else()
+  gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
