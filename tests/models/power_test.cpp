@@ -80,7 +80,7 @@ TEST(PowerModel, AreaGrowsWithLanesUnitsAndMemorySizes) {
     EXPECT_GT(module_area(a, p, "collision_check"), a0.module("collision_check").area_um2);
     EXPECT_GT(area_of(a, p).adders, a0.adders);  // the SAT adders follow its multipliers
     a = base;
-    a.fifos.check_points = 64;
+    a.fifos.cc_check_points = 64;
     EXPECT_GT(module_area(a, p, "collision_check"), a0.module("collision_check").area_um2);
   }
   {
@@ -219,7 +219,8 @@ TEST(PowerModel, TheSameCountsGiveTheSameEnergy) {
   // A SAT test costs its 117 multiplies, 96 additions and 15 comparisons.
   RunActivity one = busy_activity(a, 0, 0);
   one.actions.collision_check.sat_tests = 1;
-  const OperationCounts& o = evaluate_energy(a, tech(), one).module("collision_check").operations;
+  const EnergyResult single = evaluate_energy(a, tech(), one);  // kept: `o` refers into it
+  const OperationCounts& o = single.module("collision_check").operations;
   EXPECT_EQ(o.multiplies, 117);
   EXPECT_EQ(o.additions, 96);
   EXPECT_EQ(o.comparisons, 15);
