@@ -1,7 +1,7 @@
 #pragma once
 // The accelerator's architecture (configs/arch/*.yaml): clock, the resources of every module,
-// FIFO depths and memory ports. The samples per batch N is an algorithm parameter
-// (planner.samples_per_batch), shared with the software planner so both plan alike.
+// FIFO depths and memory ports. The parallelism factor N (architecture.parallelism) also sets the
+// algorithm's samples per batch (planner.samples_per_batch), which the software planner shares.
 //
 // Defaults are the paper's design at parallelism factor 2 (Sec. V-B: 486 16-bit multipliers,
 // 562 adders, 500 MHz) as we read it; where the paper is silent the choice is ours and said so.
@@ -62,34 +62,52 @@ struct MemoriesConfig {
   }
 };
 
+// Depths of the FIFO channels, one key per channel and named as the channel (the per-lane and
+// per-unit stage buffers: one key for the buffer of that stage in every lane or unit).
 struct FifoDepthsConfig {
-  int samples = 4;       // Sampling -> Neighbor Search job queue
-  int stage = 2;         // between the pipeline stages inside a Neighbor Search lane
-  int extensions = 4;    // Neighbor Search (dedup) -> Collision Check motion requests
-  int check_points = 8;  // Collision Check's shared check-point queue (its input FIFO)
-  int refinement = 4;    // -> Tree Refinement (neighbour lists and drop notices)
-  int cc_requests = 4;   // Tree Refinement -> Collision Check
-  int cc_responses = 4;  // Collision Check -> Tree Refinement
+  int search_jobs = 4;      // Sampling and Collision Check -> Neighbor Search jobs
+  int ns_collect = 2;       // in each Neighbor Search lane: lookup -> candidate collection
+  int ns_distance = 2;      //   collection -> distance evaluation
+  int ns_finish = 2;        //   distance -> steering / neighbour list
+  int ns_dedup = 2;         // lanes -> deduplication
+  int extensions = 4;       // Neighbor Search (dedup) -> Collision Check motion requests
+  int cc_check_points = 8;  // Collision Check's shared check-point queue
+  int cc_gather = 2;        // in each collision-check unit: kinematics -> obstacle gather
+  int cc_load = 2;          //   gather -> OBB load
+  int cc_sat = 2;           //   load -> SAT
+  int refinement = 4;       // -> Tree Refinement (neighbour lists and drop notices)
+  int cc_requests = 4;      // Tree Refinement -> Collision Check
+  int cc_responses = 4;     // Collision Check -> Tree Refinement (also its credit limit)
 
   template <class V>
   void visit(V& v) {
-    v.integer("samples", samples, between(1, 4096), "sample/job queue depth");
-    v.integer("stage", stage, between(1, 4096), "neighbour-search stage buffers");
-    v.integer("extensions", extensions, between(1, 4096), "motion requests to collision check");
-    v.integer("check_points", check_points, between(1, 4096), "check-point queue");
-    v.integer("refinement", refinement, between(1, 4096), "tree refinement input");
-    v.integer("cc_requests", cc_requests, between(1, 4096), "refinement -> collision check");
-    v.integer("cc_responses", cc_responses, between(1, 4096), "collision check -> refinement");
+    const Range depth = between(1, 4096);
+    v.integer("search_jobs", search_jobs, depth, "neighbour-search job queue");
+    v.integer("ns_collect", ns_collect, depth, "per lane: lookup -> collection buffer");
+    v.integer("ns_distance", ns_distance, depth, "per lane: collection -> distance buffer");
+    v.integer("ns_finish", ns_finish, depth, "per lane: distance -> finish buffer");
+    v.integer("ns_dedup", ns_dedup, depth, "lanes -> deduplication");
+    v.integer("extensions", extensions, depth, "motion requests to collision check");
+    v.integer("cc_check_points", cc_check_points, depth, "shared check-point queue");
+    v.integer("cc_gather", cc_gather, depth, "per unit: kinematics -> gather buffer");
+    v.integer("cc_load", cc_load, depth, "per unit: gather -> OBB load buffer");
+    v.integer("cc_sat", cc_sat, depth, "per unit: OBB load -> SAT buffer");
+    v.integer("refinement", refinement, depth, "tree refinement input");
+    v.integer("cc_requests", cc_requests, depth, "refinement -> collision check");
+    v.integer("cc_responses", cc_responses, depth, "collision check -> refinement");
   }
 };
 
 struct SamplingConfig {
   std::string variant = "lfsr";
+  int lfsr_lanes = 2;          // LFSR lanes (one sample each per batch); set by parallelism
   int filter_comparators = 8;  // distance/cell comparisons per cycle in the sample filter
 
   template <class V>
   void visit(V& v) {
     v.text("variant", variant, {}, "module variant");
+    v.integer("lfsr_lanes", lfsr_lanes, between(1, 64),
+              "LFSR lanes (default: architecture.parallelism)");
     v.integer("filter_comparators", filter_comparators, between(1, 1024), "filter width");
   }
 };
@@ -105,7 +123,7 @@ struct NeighborSearchConfig {
   template <class V>
   void visit(V& v) {
     v.text("variant", variant, {}, "module variant");
-    v.integer("lanes", lanes, between(1, 64), "parallel lanes");
+    v.integer("lanes", lanes, between(1, 64), "parallel lanes (default: architecture.parallelism)");
     v.integer("distance_multipliers", distance_multipliers, between(1, 64), "multipliers per lane");
     v.integer("distance_pipeline", distance_pipeline, between(0, 64), "distance unit depth");
     v.integer("steer_latency", steer_latency, between(1, 1000), "steering cycles");
@@ -125,7 +143,8 @@ struct CollisionCheckConfig {
   template <class V>
   void visit(V& v) {
     v.text("variant", variant, {}, "module variant");
-    v.integer("units", units, between(1, 64), "collision-check units");
+    v.integer("units", units, between(1, 64),
+              "collision-check units (default: architecture.parallelism)");
     v.integer("sat_units", sat_units, between(1, 64), "SAT units per unit");
     v.integer("sat_multipliers", sat_multipliers, between(1, 1024), "multipliers per SAT unit");
     v.integer("sat_pipeline", sat_pipeline, between(0, 64), "SAT pipeline depth");
@@ -166,6 +185,9 @@ struct ArchitectureConfig {
   // The robot DOF the datapaths and memory words are built for: one chip for all four robots, so
   // Baxter's 7. A robot with more joints (or more link OBBs) does not fit.
   int max_dof = 7;
+  // The parallelism factor N (Sec. IV-C2): samples per batch (planner.samples_per_batch), LFSR
+  // lanes, neighbour-search lanes and collision-check units, each unless set on its own.
+  int parallelism = 2;
   // The technology table (configs/tech/NAME.yaml) for area and power; absent: "28nm".
   TechTable tech;
   SamplingConfig sampling;
@@ -181,6 +203,8 @@ struct ArchitectureConfig {
     v.text("name", name, {}, "architecture name");
     v.number("clock_mhz", clock_mhz, between(1, 10000), "clock frequency");
     v.integer("max_dof", max_dof, between(1, 16), "robot DOF the datapaths are built for");
+    v.integer("parallelism", parallelism, between(1, 64),
+              "parallelism factor N: samples per batch, LFSR lanes, NS lanes, CC units");
     v.section("sampling", sampling);
     v.section("neighbor_search", neighbor_search);
     v.section("collision_check", collision_check);

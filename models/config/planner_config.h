@@ -110,7 +110,7 @@ struct PlannerConfig {
   int refine_iterations = 0;        // samples drawn after the first solution
   double near_gamma = 0;            // r_near = min(gamma (log n / n)^(1/d), max); 0: 10 x stride
   double near_radius_max = 0;       // 0: 2 x stride
-  int samples_per_batch = 2;        // N, the parallelism factor (T1)
+  int samples_per_batch = 2;        // N (T1); set by architecture.parallelism unless given
   double min_sample_distance = 0;   // sample filter distance; 0: stride
   FeatureConfig features;
   NodeGridConfig node_grid;
@@ -121,6 +121,8 @@ struct PlannerConfig {
   double gamma() const { return near_gamma > 0 ? near_gamma : 10 * stride; }
   double radius_max() const { return near_radius_max > 0 ? near_radius_max : 2 * stride; }
   double filter_distance() const { return min_sample_distance > 0 ? min_sample_distance : stride; }
+  // Samples per batch as planned: N with conditional parallelism (T1), else one.
+  int batch_size() const { return features.parallel_batches ? samples_per_batch : 1; }
 
   template <class V>
   void visit(V& v) {
@@ -140,7 +142,8 @@ struct PlannerConfig {
     v.number("near_gamma", near_gamma, between(0, 1e6), "RRT* radius constant (0: 10 x stride)");
     v.number("near_radius_max", near_radius_max, between(0, 1e6),
              "RRT* radius bound (0: 2 x stride)");
-    v.integer("samples_per_batch", samples_per_batch, between(1, 64), "parallelism factor N");
+    v.integer("samples_per_batch", samples_per_batch, between(1, 64),
+              "samples per batch (default: architecture.parallelism)");
     v.number("min_sample_distance", min_sample_distance, between(0, 1e6),
              "sample filter (0: stride)");
     v.section("features", features);

@@ -11,9 +11,26 @@ std::string default_config_dir() {
   return SCALEMPA_DEFAULT_CONFIG_DIR;
 }
 
+namespace {
+
+// architecture.parallelism sets every key of the parallelism factor that was not given itself.
+void apply_parallelism(RunConfig& c) {
+  const int n = c.architecture.parallelism;
+  const auto derive = [&](const char* key, int& value) {
+    if (!c.origins.has(key)) value = n;
+  };
+  derive("planner.samples_per_batch", c.planner.samples_per_batch);
+  derive("architecture.sampling.lfsr_lanes", c.architecture.sampling.lfsr_lanes);
+  derive("architecture.neighbor_search.lanes", c.architecture.neighbor_search.lanes);
+  derive("architecture.collision_check.units", c.architecture.collision_check.units);
+}
+
+}  // namespace
+
 RunConfig load_run_config(const std::string& path, const Overrides& overrides) {
   RunConfig config;
   YamlLoader::load(path, config, default_config_dir(), &overrides, &config.origins);
+  apply_parallelism(config);
   if (!config.architecture.tech.loaded()) {
     // No tech section anywhere (an override reaching into one would have made it and failed its
     // checks): the default table.

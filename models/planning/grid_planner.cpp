@@ -9,8 +9,7 @@
 namespace scalempa {
 
 std::unique_ptr<Planner> make_grid_planner(const PlannerConfig& config, const Robot& robot) {
-  const FeatureConfig& f = config.features;
-  const int batch = f.parallel_batches ? config.samples_per_batch : 1;
+  const int batch = config.batch_size();
   IndexFactory index = [&robot,
                         config](const ExplorationTree& tree) -> std::unique_ptr<NeighborIndex> {
     if (config.features.grid_neighbor_search)

@@ -62,7 +62,8 @@ const std::vector<std::string>& power_module_names() {
 // marked "ours" are our reading of the paper's datapaths where it gives no number.
 Design build_design(const ArchitectureConfig& a, const PlannerConfig& p) {
   const int D = a.max_dof;
-  const int N = p.samples_per_batch;
+  const int N = p.samples_per_batch;  // the batch buffer's candidates
+  const int lfsr_lanes = a.sampling.lfsr_lanes;
   const int config_bits = D * kWord;
   const int levels = p.features.multi_resolution ? p.node_grid.levels : 1;
   const auto& ns = a.neighbor_search;
@@ -76,7 +77,7 @@ Design build_design(const ArchitectureConfig& a, const PlannerConfig& p) {
   {  // Sampling: N lanes of D LFSRs (one sample per lane per cycle) and the sample filter, which
      // compares one dimension of one pair per subtractor/comparator per cycle.
     ModuleDesign m{"sampling", "N x D 16-bit LFSRs, sample filter", {}, {}, {}};
-    m.parts = {{"LFSRs (N lanes x D)", Primitive::kLfsr, static_cast<std::int64_t>(N) * D},
+    m.parts = {{"LFSRs (lanes x D)", Primitive::kLfsr, static_cast<std::int64_t>(lfsr_lanes) * D},
                {"filter subtractors", Primitive::kAdder, a.sampling.filter_comparators},
                {"filter comparators", Primitive::kComparator, a.sampling.filter_comparators}};
     d.modules.push_back(std::move(m));
@@ -121,11 +122,12 @@ Design build_design(const ArchitectureConfig& a, const PlannerConfig& p) {
     const int stage_bits = kWord + config_bits + id_bits + 32;
     for (int l = 0; l < ns.lanes; ++l) {
       const std::string lane = "ns_lane" + std::to_string(l);
-      for (const char* s : {"_collect", "_distance", "_finish"})
-        m.fifos.push_back({lane + s, f.stage, stage_bits});
+      m.fifos.push_back({lane + "_collect", f.ns_collect, stage_bits});
+      m.fifos.push_back({lane + "_distance", f.ns_distance, stage_bits});
+      m.fifos.push_back({lane + "_finish", f.ns_finish, stage_bits});
     }
-    m.fifos.push_back({"ns_dedup", f.stage, id_bits});
-    m.fifos.push_back({"search_jobs", f.samples, kWord + config_bits});  // the job and x_rand
+    m.fifos.push_back({"ns_dedup", f.ns_dedup, id_bits});
+    m.fifos.push_back({"search_jobs", f.search_jobs, kWord + config_bits});  // job and x_rand
     m.fifos.push_back({"extensions", f.extensions, id_bits});
     d.modules.push_back(std::move(m));
   }
@@ -167,16 +169,16 @@ Design build_design(const ArchitectureConfig& a, const PlannerConfig& p) {
     // Motion table: one entry per motion in flight (remaining points, collided, origin, tag).
     m.parts.push_back(
         {"motion table", Primitive::kRegisterBit,
-         static_cast<std::int64_t>(f.extensions + f.cc_requests + f.check_points) * 48});
+         static_cast<std::int64_t>(f.extensions + f.cc_requests + f.cc_check_points) * 48});
     const int point_bits = kWord + config_bits;  // motion ID and configuration
-    m.fifos.push_back({"cc_check_points", f.check_points, point_bits});
+    m.fifos.push_back({"cc_check_points", f.cc_check_points, point_bits});
     for (int u = 0; u < cc.units; ++u) {
       const std::string unit = "cc_unit" + std::to_string(u);
-      m.fifos.push_back({unit + "_gather", f.stage, point_bits + kWord});
+      m.fifos.push_back({unit + "_gather", f.cc_gather, point_bits + kWord});
       // Candidate IDs of one obstacle-grid entry.
       m.fifos.push_back(
-          {unit + "_load", f.stage, point_bits + p.obstacle_grid.local_capacity * id_bits});
-      m.fifos.push_back({unit + "_sat", f.stage, point_bits + kObbBits});
+          {unit + "_load", f.cc_load, point_bits + p.obstacle_grid.local_capacity * id_bits});
+      m.fifos.push_back({unit + "_sat", f.cc_sat, point_bits + kObbBits});
     }
     m.fifos.push_back({"cc_responses", f.cc_responses, kWord + 1});
     d.modules.push_back(std::move(m));

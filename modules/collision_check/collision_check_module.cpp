@@ -9,13 +9,13 @@ namespace scalempa {
 CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, Netlist& net)
     : sc_core::sc_module(name), obb_memory("obb_memory"), net_(net) {
   obb_memory.socket.bind(net.obstacle_obb_memory->socket);
-  points_ = net.own_fifo<Point>("cc_check_points", net.arch.fifos.check_points);
-  const int depth = net.arch.fifos.stage;
+  const FifoDepthsConfig& f = net.arch.fifos;
+  points_ = net.own_fifo<Point>("cc_check_points", f.cc_check_points);
   for (int u = 0; u < net.arch.collision_check.units; ++u) {
     const std::string p = "cc_unit" + std::to_string(u);
-    units_.push_back({net.own_fifo<Point>((p + "_gather").c_str(), depth),
-                      net.own_fifo<Point>((p + "_load").c_str(), depth),
-                      net.own_fifo<Point>((p + "_sat").c_str(), depth),
+    units_.push_back({net.own_fifo<Point>((p + "_gather").c_str(), f.cc_gather),
+                      net.own_fifo<Point>((p + "_load").c_str(), f.cc_load),
+                      net.own_fifo<Point>((p + "_sat").c_str(), f.cc_sat),
                       net.unit(p + ".kinematics", "cc_kinematics"), net.unit(p + ".sat", "sat"),
                       p});
   }

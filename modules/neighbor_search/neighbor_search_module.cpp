@@ -6,16 +6,16 @@ namespace scalempa {
 NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, Netlist& net)
     : sc_core::sc_module(name), tree_memory("tree_memory"), net_(net) {
   tree_memory.socket.bind(net.tree_memory->socket);
-  const int depth = net.arch.fifos.stage;
+  const FifoDepthsConfig& f = net.arch.fifos;
   for (int l = 0; l < net.arch.neighbor_search.lanes; ++l) {
     const std::string p = "ns_lane" + std::to_string(l);
-    lanes_.push_back({net.own_fifo<Item>((p + "_collect").c_str(), depth),
-                      net.own_fifo<Item>((p + "_distance").c_str(), depth),
-                      net.own_fifo<Item>((p + "_finish").c_str(), depth),
+    lanes_.push_back({net.own_fifo<Item>((p + "_collect").c_str(), f.ns_collect),
+                      net.own_fifo<Item>((p + "_distance").c_str(), f.ns_distance),
+                      net.own_fifo<Item>((p + "_finish").c_str(), f.ns_finish),
                       net.unit(p + ".lookup", "ns_lookup"),
                       net.unit(p + ".datapath", "ns_datapath"), p});
   }
-  steered_ = net.own_fifo<int>("ns_dedup", depth);
+  steered_ = net.own_fifo<int>("ns_dedup", f.ns_dedup);
   dedup_unit_ = net.unit("ns.dedup", "ns_dedup");
   for (int l = 0; l < net.arch.neighbor_search.lanes; ++l) {
     sc_core::sc_spawn([this, l] { lookup_stage(l); }, sc_core::sc_gen_unique_name("lookup"));

@@ -1,5 +1,7 @@
 #include "modules/sampling/sampling_module.h"
 
+#include <algorithm>
+
 namespace scalempa {
 
 SamplingModule::SamplingModule(sc_core::sc_module_name name, Netlist& net)
@@ -13,14 +15,17 @@ void SamplingModule::run() {
     SimTask& t = *net_.task;
     const std::int64_t start = net_.clock.now();
     t.batch = t.kernel.draw_batch(&t.drawn);
-    // One cycle for the LFSR lanes, then the filter: each pair needs a cell compare and a
-    // D-dimensional distance, filter_comparators of them per cycle.
+    // One cycle per sample on each LFSR lane, then the filter: each pair needs a cell compare and
+    // a D-dimensional distance, filter_comparators of them per cycle.
     const std::int64_t n = t.drawn;
+    const std::int64_t lanes = net_.arch.sampling.lfsr_lanes;
     const std::int64_t pairs = n * (n - 1) / 2;
     const int width = net_.arch.sampling.filter_comparators;
     net_.activity.sampling.samples += n;
     net_.activity.sampling.filter_pairs += pairs;
-    unit_->work(net_.clock, 1 + (pairs * net_.robot.dof() + width - 1) / width);
+    unit_->work(net_.clock,
+                std::max<std::int64_t>(1, (n + lanes - 1) / lanes) +
+                    (pairs * net_.robot.dof() + width - 1) / width);
     net_.trace.record("sampling", "lfsr+filter", "batch", start, net_.clock.now());
     net_.refinement->write({RefineMessage::kBatch, static_cast<int>(t.batch.size())});
     for (const Candidate& c : t.batch) net_.search_jobs->write({SearchJob::kNearest, c.index});

@@ -106,9 +106,15 @@ TEST(PowerModel, AreaGrowsWithLanesUnitsAndMemorySizes) {
     EXPECT_GT(module_area(base, q, "obstacle_hash_grid_memory"),
               a0.module("obstacle_hash_grid_memory").area_um2);
     q = p;
-    q.samples_per_batch = 4;  // more LFSR lanes and a larger batch buffer
-    EXPECT_GT(module_area(base, q, "sampling"), a0.module("sampling").area_um2);
+    q.samples_per_batch = 4;  // a larger batch buffer
     EXPECT_GT(module_area(base, q, "tree_refinement"), a0.module("tree_refinement").area_um2);
+    EXPECT_EQ(module_area(base, q, "sampling"), a0.module("sampling").area_um2);
+  }
+  {
+    ArchitectureConfig a = base;
+    a.sampling.lfsr_lanes = 4;  // more LFSR lanes
+    EXPECT_GT(evaluate_area(build_design(a, p), tech()).module("sampling").area_um2,
+              a0.module("sampling").area_um2);
   }
   {
     // Wider configurations take wider datapaths and memory words.

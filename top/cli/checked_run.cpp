@@ -1,5 +1,7 @@
 #include "top/cli/checked_run.h"
 
+#include <filesystem>
+
 #include "models/power/power_model.h"
 #include "models/util/input_error.h"
 #include "top/sim/variants.h"
@@ -17,6 +19,22 @@ auto blamed(const RunConfig& config, F&& f) {
   }
 }
 
+// One key per concept: the variant decides whether the planner uses the grid. The planner's
+// feature switch follows it, and may be given only if it agrees.
+void follow_variant(RunConfig& config, const char* family, const std::string& name,
+                    const char* feature_key, bool& feature) {
+  const bool grid = variant_uses_grid(family, name);
+  if (config.origins.has(feature_key) && feature != grid) {
+    const std::string variant_key = std::string("architecture.") + family + ".variant";
+    throw config.origins.error(
+        feature_key, std::string(feature ? "true" : "false") + " contradicts " + variant_key +
+                         " '" + name + "' (" + config.origins.source(variant_key) + "), which " +
+                         (grid ? "uses" : "does not use") +
+                         " the grid; set the variant alone (the planner follows it)");
+  }
+  feature = grid;
+}
+
 }  // namespace
 
 RunConfig load_checked_config(const std::string& path, const Overrides& overrides) {
@@ -30,11 +48,24 @@ RunConfig load_checked_config(const std::string& path, const Overrides& override
     (void)evaluate_area(build_design(a, config.planner), a.tech);
     return 0;
   });
+  FeatureConfig& f = config.planner.features;
+  follow_variant(config, "neighbor_search", config.architecture.neighbor_search.variant,
+                 "planner.features.grid_neighbor_search", f.grid_neighbor_search);
+  follow_variant(config, "collision_check", config.architecture.collision_check.variant,
+                 "planner.features.grid_collision_check", f.grid_collision_check);
   return config;
 }
 
 Workload load_checked_workload(const RunConfig& config, const std::string& tasks_file) {
-  return blamed(config, [&] { return load_workload(config, tasks_file); });
+  return blamed(config, [&] {
+    // A task file the config names but that cannot be read is the config key's fault; what is
+    // wrong inside a readable one is the file's (its errors name it and the key in it).
+    const std::string& named = config.workload.tasks_file;
+    std::error_code ec;
+    if (tasks_file.empty() && !named.empty() && !std::filesystem::is_regular_file(named, ec))
+      throw KeyError("workload.tasks_file", "cannot read task file '" + named + "'");
+    return load_workload(config, tasks_file);
+  });
 }
 
 }  // namespace scalempa

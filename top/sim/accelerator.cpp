@@ -21,7 +21,7 @@ Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
   const ModuleFactory search = find_variant("neighbor_search", a.neighbor_search.variant);
   const ModuleFactory collision = find_variant("collision_check", a.collision_check.variant);
   const ModuleFactory refinement = find_variant("tree_refinement", a.tree_refinement.variant);
-  net.grid_search = a.neighbor_search.variant == "grid";
+  net.grid_search = variant_uses_grid("neighbor_search", a.neighbor_search.variant);
 
   const auto& m = a.memories;
   net.tree_memory = std::make_unique<TimedMemory>("exploration_tree_memory", m.exploration_tree,
@@ -36,7 +36,7 @@ Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
       "obstacle_obb_memory", m.obstacle_obb, net.clock, std::vector<std::string>{"obbs"});
   const auto& f = a.fifos;
   net.go = net.make_fifo<int>("batch_go", 1);
-  net.search_jobs = net.make_fifo<SearchJob>("search_jobs", f.samples);
+  net.search_jobs = net.make_fifo<SearchJob>("search_jobs", f.search_jobs);
   net.extensions = net.make_fifo<int>("extensions", f.extensions);
   net.refinement = net.make_fifo<RefineMessage>("refinement", f.refinement);
   net.cc_requests = net.make_fifo<MotionRequest>("cc_requests", f.cc_requests);
@@ -58,7 +58,7 @@ Accelerator::~Accelerator() = default;
 
 void Accelerator::control() {
   auto* cc = dynamic_cast<CollisionCheckModule*>(net.collision_check);
-  const int batch = net.planner.features.parallel_batches ? net.planner.samples_per_batch : 1;
+  const int batch = net.planner.batch_size();
   for (const Task& task : workload_.tasks.tasks) {
     const auto wall0 = std::chrono::steady_clock::now();
     task_ = std::make_unique<SimTask>(net.planner, net.robot, task, batch);

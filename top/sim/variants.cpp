@@ -4,7 +4,7 @@
 
 namespace scalempa {
 
-#define SCALEMPA_VARIANT(family, name, factory) \
+#define SCALEMPA_VARIANT(family, name, factory, grid) \
   std::unique_ptr<sc_core::sc_module> factory(const char*, Netlist&);
 #include "top/sim/variant_list.h"
 #undef SCALEMPA_VARIANT
@@ -15,10 +15,11 @@ struct Variant {
   const char* family;
   const char* name;
   ModuleFactory make;
+  bool grid;
 };
 
 constexpr Variant kVariants[] = {
-#define SCALEMPA_VARIANT(family, name, factory) {#family, #name, &factory},
+#define SCALEMPA_VARIANT(family, name, factory, grid) {#family, #name, &factory, grid},
 #include "top/sim/variant_list.h"
 #undef SCALEMPA_VARIANT
 };
@@ -33,14 +34,26 @@ std::vector<std::string> variant_names(const std::string& family) {
   return names;
 }
 
-ModuleFactory find_variant(const std::string& family, const std::string& name) {
+namespace {
+
+const Variant& variant(const std::string& family, const std::string& name) {
   for (const Variant& v : kVariants) {
-    if (family == v.family && name == v.name) return v.make;
+    if (family == v.family && name == v.name) return v;
   }
   std::string known;
   for (const auto& n : variant_names(family)) known += (known.empty() ? "" : ", ") + n;
   throw KeyError("architecture." + family + ".variant",
                  "unknown variant '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+ModuleFactory find_variant(const std::string& family, const std::string& name) {
+  return variant(family, name).make;
+}
+
+bool variant_uses_grid(const std::string& family, const std::string& name) {
+  return variant(family, name).grid;
 }
 
 }  // namespace scalempa

@@ -10,5 +10,7 @@ namespace scalempa {
 // Throws InputError naming the config key if the variant is unknown.
 ModuleFactory find_variant(const std::string& family, const std::string& name);
 std::vector<std::string> variant_names(const std::string& family);
+// Whether the variant plans with the grid (see variant_list.h).
+bool variant_uses_grid(const std::string& family, const std::string& name);
 
 }  // namespace scalempa
