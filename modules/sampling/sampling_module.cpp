@@ -23,9 +23,8 @@ void SamplingModule::run() {
     const int width = net_.arch.sampling.filter_comparators;
     net_.activity.sampling.samples += n;
     net_.activity.sampling.filter_pairs += pairs;
-    unit_->work(net_.clock,
-                std::max<std::int64_t>(1, (n + lanes - 1) / lanes) +
-                    (pairs * net_.robot.dof() + width - 1) / width);
+    unit_->work(net_.clock, std::max<std::int64_t>(1, (n + lanes - 1) / lanes) +
+                                (pairs * net_.robot.dof() + width - 1) / width);
     net_.trace.record("sampling", "lfsr+filter", "batch", start, net_.clock.now());
     net_.refinement->write({RefineMessage::kBatch, static_cast<int>(t.batch.size())});
     for (const Candidate& c : t.batch) net_.search_jobs->write({SearchJob::kNearest, c.index});

@@ -105,8 +105,8 @@ class BadInput : public ::testing::Test {
   // the report finite, or exit 2 with the promised line and nothing written. Done within
   // `max_seconds`. `outputs`: the files the command writes on success (names in the folder).
   ProcResult expect_clean(const Args& args, const std::set<std::string>& outputs,
-                          const std::set<std::string>& inputs = {},
-                          double max_seconds = kKillAfter, const std::string& report = "") const {
+                          const std::set<std::string>& inputs = {}, double max_seconds = kKillAfter,
+                          const std::string& report = "") const {
     SCOPED_TRACE(command_line(args));
     const ProcResult r = run(args, std::max(max_seconds * 2, 10.0));
     expect_sane(args, r);
@@ -173,8 +173,8 @@ class BadInput : public ::testing::Test {
 TEST_F(BadInput, SramMacroWidthBelowOneBitIsRejectedByRunAndCheckConfig) {
   // Was SIGFPE in run, and check-config called it valid.
   const std::string set = "architecture.tech.sram_macro.max_width_bits=0.5";
-  const Args args = cat(cat({"run", config("drone")}, kSmall),
-                        {"--set", set, "--report", path("r.json")});
+  const Args args =
+      cat(cat({"run", config("drone")}, kSmall), {"--set", set, "--report", path("r.json")});
   const ProcResult r = expect_rejected(args, {"architecture.tech.sram_macro.max_width_bits"});
   EXPECT_TRUE(starts_with(r.err, "scalempa: error: --set " + set + ": ")) << r.err;
   expect_check_config_agrees(args, r);
@@ -217,9 +217,9 @@ TEST_F(BadInput, NonUtf8ArchitectureName) {
     EXPECT_NE(r.err.find("architecture.name"), std::string::npos) << r.err;
   }
   expect_check_config_agrees(args, r);
-  const Args plan = cat(cat({"plan", config("drone")}, kSmall),
-                        {"--set", "robot.name=\xfe\xff", "--planner", "grid", "--report",
-                         path("p.json")});
+  const Args plan =
+      cat(cat({"plan", config("drone")}, kSmall),
+          {"--set", "robot.name=\xfe\xff", "--planner", "grid", "--report", path("p.json")});
   expect_check_config_agrees(plan, expect_clean(plan, {"p.json"}, {}, kKillAfter, "p.json"));
 }
 
@@ -255,8 +255,10 @@ TEST_F(BadInput, HugeMultiplierEnergy) {
 TEST_F(BadInput, RozumWithAKilometreLink) {
   // Was std::bad_alloc, exit 3 (and today it runs for minutes).
   for (const char* cmd : {"run", "plan"}) {
-    Args args = {cmd,   config("rozum"), "--set", "workload.tasks=1", "--set",
-                 "robot.joints.1.dh.a=1000", "--report", path("r.json")};
+    Args args = {cmd,        config("rozum"),
+                 "--set",    "workload.tasks=1",
+                 "--set",    "robot.joints.1.dh.a=1000",
+                 "--report", path("r.json")};
     if (std::string(cmd) == "plan") args = cat(args, {"--planner", "grid"});
     expect_check_config_agrees(args, expect_clean(args, {"r.json"}, {}, kFewSeconds, "r.json"));
     fs::remove(path("r.json"));
@@ -268,8 +270,8 @@ TEST_F(BadInput, RozumWithAKilometreLink) {
 TEST_F(BadInput, ViperxStrideOfAThousandIsBounded) {
   // 23 s per task.
   for (const char* cmd : {"run", "plan"}) {
-    Args args = {cmd,   config("viperx300"), "--set", "workload.tasks=1", "--set",
-                 "planner.stride=1000", "--report", path("r.json")};
+    Args args = {cmd,     config("viperx300"),   "--set",    "workload.tasks=1",
+                 "--set", "planner.stride=1000", "--report", path("r.json")};
     if (std::string(cmd) == "plan") args = cat(args, {"--planner", "grid"});
     expect_check_config_agrees(args, expect_clean(args, {"r.json"}, {}, kFewSeconds, "r.json"));
     fs::remove(path("r.json"));
@@ -306,14 +308,15 @@ TEST_F(BadInput, TaskFileNumberOverflow) {
     SCOPED_TRACE(c.where);
     const std::string tasks = drone_task_file("tasks.json", c.where, c.raw);
     for (const char* cmd : {"run", "plan"}) {
-      Args args = cat(cat({cmd, config("drone")}, kSmall),
-                      {"--tasks", tasks, "--report", path("r.json")});
+      Args args =
+          cat(cat({cmd, config("drone")}, kSmall), {"--tasks", tasks, "--report", path("r.json")});
       if (std::string(cmd) == "plan") args = cat(args, {"--planner", "grid"});
       const ProcResult r = expect_rejected(args, {}, {"tasks.json"});
       EXPECT_TRUE(starts_with(r.err, "scalempa: error: " + tasks + ":")) << r.err;
       // Where: the key path (tasks.0.start...) or, as for malformed YAML, the line.
-      EXPECT_TRUE(r.err.find(c.key) != std::string::npos ||
-                  std::regex_search(r.err, std::regex("^scalempa: error: [^\\n]*tasks\\.json:[0-9]+: ")))
+      EXPECT_TRUE(
+          r.err.find(c.key) != std::string::npos ||
+          std::regex_search(r.err, std::regex("^scalempa: error: [^\\n]*tasks\\.json:[0-9]+: ")))
           << "neither the key " << c.key << " nor a line named: " << r.err;
     }
   }
@@ -328,10 +331,9 @@ TEST_F(BadInput, TaskFileNumberOverflow) {
 // --- --set arguments --------------------------------------------------------------------------
 
 TEST_F(BadInput, SetWithANewlineIsOneLine) {
-  const std::vector<std::string> sets = {"planner.str\nide=1", "planner.stride=1\n2",
-                                         "planner.stride=[1,\n2]",
-                                         "workload.tasks_file=\"no\\nsuch.json\"",
-                                         "architecture.sampling.variant=\"no\\nsuch\""};
+  const std::vector<std::string> sets = {
+      "planner.str\nide=1", "planner.stride=1\n2", "planner.stride=[1,\n2]",
+      "workload.tasks_file=\"no\\nsuch.json\"", "architecture.sampling.variant=\"no\\nsuch\""};
   for (const auto& set : sets) {
     expect_rejected({"check-config", config("drone"), "--set", set});
     const Args args =
@@ -378,10 +380,9 @@ TEST_F(BadInput, AReferenceNameTooLongForAFileName) {
 // --- workload generation ----------------------------------------------------------------------
 
 TEST_F(BadInput, WorkloadGenerationFailureNamesAKey) {
-  const Args sets = {"--set", "workload.tasks=1", "--set", "workload.obstacles=5000", "--set",
-                     "workload.workspace=40"};
-  const std::regex form(
-      "scalempa: error: [^\n]*?(:[0-9]+)?: workload\\.[a-z_]+: [^\n]+\n");
+  const Args sets = {"--set", "workload.tasks=1",     "--set", "workload.obstacles=5000",
+                     "--set", "workload.workspace=40"};
+  const std::regex form("scalempa: error: [^\n]*?(:[0-9]+)?: workload\\.[a-z_]+: [^\n]+\n");
   for (const char* cmd : {"run", "plan"}) {
     Args args = cat(cat({cmd, config("drone")}, sets), {"--report", path("r.json")});
     if (std::string(cmd) == "plan") args = cat(args, {"--planner", "grid"});
@@ -406,9 +407,9 @@ TEST_F(BadInput, NoOutputLeftWhenTheReportCannotBeWritten) {
       cat(cat({"run", config("drone")}, kSmall),
           {"--trace", path("t.json"), "--vcd", path("v.vcd"), "--report", path("nodir/r.json")});
   expect_rejected(run_args, {path("nodir/r.json")});
-  const Args plan_args = cat(cat({"plan", config("drone")}, kSmall),
-                             {"--planner", "grid", "--csv", path("c.csv"), "--report",
-                              path("nodir/p.json")});
+  const Args plan_args =
+      cat(cat({"plan", config("drone")}, kSmall),
+          {"--planner", "grid", "--csv", path("c.csv"), "--report", path("nodir/p.json")});
   expect_rejected(plan_args, {path("nodir/p.json")});
 }
 
@@ -421,15 +422,15 @@ TEST_F(BadInput, AFolderAsAnOutput) {
   expect_rejected(cat(cat({"run", config("drone")}, kSmall),
                       {"--report", path("r.json"), "--vcd", path("out")}),
                   {path("out")}, inputs);
-  expect_rejected(cat(cat({"plan", config("drone")}, kSmall),
-                      {"--planner", "grid", "--report", path("out")}),
-                  {path("out")}, inputs);
+  expect_rejected(
+      cat(cat({"plan", config("drone")}, kSmall), {"--planner", "grid", "--report", path("out")}),
+      {path("out")}, inputs);
   expect_rejected(cat(cat({"plan", config("drone")}, kSmall),
                       {"--planner", "grid", "--report", path("p.json"), "--csv", path("out")}),
                   {path("out")}, inputs);
-  expect_rejected({"gen-tasks", "--robot", "drone", "--obstacles", "2", "--tasks", "1", "--out",
-                   path("out")},
-                  {path("out")}, inputs);
+  expect_rejected(
+      {"gen-tasks", "--robot", "drone", "--obstacles", "2", "--tasks", "1", "--out", path("out")},
+      {path("out")}, inputs);
   EXPECT_TRUE(fs::is_directory(path("out")));
 }
 
@@ -482,14 +483,14 @@ TEST_F(BadInput, AFifoAsAnOutput) {
 
 TEST_F(BadInput, DuplicateKeysNameBothLines) {
   const std::string nested = dir_->write("nested.yaml",
-                                         "robot: drone\n"             // 1
-                                         "workload:\n"                // 2
-                                         "  tasks: 1\n"               // 3
-                                         "planner:\n"                 // 4
-                                         "  stride: 2.0\n"            // 5
-                                         "  max_iterations: 300\n"    // 6
-                                         "  goal_bias: 0.05\n"        // 7
-                                         "  stride: 3.0\n"            // 8
+                                         "robot: drone\n"              // 1
+                                         "workload:\n"                 // 2
+                                         "  tasks: 1\n"                // 3
+                                         "planner:\n"                  // 4
+                                         "  stride: 2.0\n"             // 5
+                                         "  max_iterations: 300\n"     // 6
+                                         "  goal_bias: 0.05\n"         // 7
+                                         "  stride: 3.0\n"             // 8
                                          "architecture: scalempa\n");  // 9
   const std::string top = dir_->write("top.yaml",
                                       "robot: drone\n"            // 1
@@ -506,7 +507,8 @@ TEST_F(BadInput, DuplicateKeysNameBothLines) {
           Args{"run", c.file, "--set", "planner.max_iterations=300", "--report", path("r.json")}}) {
       const ProcResult r = expect_rejected(args, {c.key}, inputs);
       ASSERT_TRUE(starts_with(r.err, "scalempa: error: " + c.file + ":")) << r.err;
-      const std::string rest = r.err.substr(std::string("scalempa: error: ").size() + c.file.size());
+      const std::string rest =
+          r.err.substr(std::string("scalempa: error: ").size() + c.file.size());
       EXPECT_TRUE(std::regex_search(rest, std::regex("(^|[^0-9])" + c.first + "([^0-9]|$)")) &&
                   std::regex_search(rest, std::regex("(^|[^0-9])" + c.second + "([^0-9]|$)")))
           << "both lines (" << c.first << " and " << c.second << ") not named: " << r.err;
@@ -526,22 +528,14 @@ TEST_F(BadInput, PlannerTimeLimit) {
   expect_rejected({"check-config", config("drone"), "--set", "planner.time_limit_s=abc"},
                   {"planner.time_limit_s"});
   // A task that never reaches the goal stops at the limit.
-  const Args args = {"plan",
-                     config("drone"),
-                     "--set",
-                     "workload.tasks=1",
-                     "--set",
-                     "planner.max_iterations=10000000",
-                     "--set",
-                     "planner.goal_bias=0",
-                     "--set",
-                     "planner.goal_tolerance=1e-9",
-                     "--set",
-                     "planner.time_limit_s=0.5",
-                     "--planner",
-                     "tree",
-                     "--report",
-                     path("r.json")};
+  const Args args = {"plan",      config("drone"),
+                     "--set",     "workload.tasks=1",
+                     "--set",     "planner.max_iterations=10000000",
+                     "--set",     "planner.goal_bias=0",
+                     "--set",     "planner.goal_tolerance=1e-9",
+                     "--set",     "planner.time_limit_s=0.5",
+                     "--planner", "tree",
+                     "--report",  path("r.json")};
   const ProcResult r = expect_clean(args, {"r.json"}, {}, kFewSeconds, "r.json");
   ASSERT_EQ(r.exit_code, 0) << r.describe();
   const auto report = nlohmann::json::parse(slurp(path("r.json")));
@@ -555,9 +549,9 @@ TEST_F(BadInput, PlannerTimeLimit) {
 TEST_F(BadInput, InterruptStopsARunAndRemovesTemporaries) {
   for (const int sig : {SIGINT, SIGTERM}) {
     SCOPED_TRACE(strsignal(sig));
-    const Args args = {"run", config("drone"), "--set", "workload.tasks=400",
-                       "--report", path("r.json"), "--vcd", path("v.vcd"),
-                       "--trace", path("t.json")};
+    const Args args = {"run",      config("drone"), "--set", "workload.tasks=400",
+                       "--report", path("r.json"),  "--vcd", path("v.vcd"),
+                       "--trace",  path("t.json")};
     ProcOptions o;
     o.timeout_s = 10;
     o.signal_after_s = 0.5;

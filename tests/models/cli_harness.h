@@ -14,9 +14,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -44,17 +44,17 @@ inline std::string config(const std::string& name) {
 }
 
 struct ProcOptions {
-  double timeout_s = 20;        // killed (the whole process group) after this long
-  double signal_after_s = -1;   // >= 0: send `signal` this long after the start
+  double timeout_s = 20;       // killed (the whole process group) after this long
+  double signal_after_s = -1;  // >= 0: send `signal` this long after the start
   int signal = SIGINT;
-  std::string cwd;              // empty: inherit
+  std::string cwd;  // empty: inherit
 };
 
 struct ProcResult {
-  int exit_code = -1;      // the exit status, or -1 if it died by a signal / was killed
-  int term_signal = 0;     // the signal that ended it (0: it exited)
-  bool timed_out = false;  // killed by the harness
-  double seconds = 0;      // start to end
+  int exit_code = -1;          // the exit status, or -1 if it died by a signal / was killed
+  int term_signal = 0;         // the signal that ended it (0: it exited)
+  bool timed_out = false;      // killed by the harness
+  double seconds = 0;          // start to end
   double after_signal_s = -1;  // from the signal sent to the end (if one was sent)
   std::string out, err;
 
@@ -215,7 +215,8 @@ inline std::string command_line(const std::vector<std::string>& args) {
   std::string s = "scalempa";
   for (const auto& a : args) {
     std::string shown = a;
-    if (shown.rfind(configs() + "/", 0) == 0) shown = "configs/" + shown.substr(configs().size() + 1);
+    if (shown.rfind(configs() + "/", 0) == 0)
+      shown = "configs/" + shown.substr(configs().size() + 1);
     s += " " + shell_quote(shown);
   }
   return s;
@@ -262,7 +263,8 @@ inline std::set<std::string> entries(const fs::path& dir) {
 }
 
 inline bool is_temporary_name(const std::string& name) {
-  return name.find(".tmp.") != std::string::npos || name.find(".partial.vcd") != std::string::npos ||
+  return name.find(".tmp.") != std::string::npos ||
+         name.find(".partial.vcd") != std::string::npos ||
          name.find(".partial") != std::string::npos;
 }
 
@@ -311,8 +313,7 @@ inline std::string error_line_problem(const std::string& err,
   // in a --set) is shown made safe for one line; accept the usual spellings.
   std::vector<std::string> all = sources;
   for (const auto& s : sources) {
-    if (std::none_of(s.begin(), s.end(),
-                     [](unsigned char c) { return c < 0x20 || c >= 0x7f; }))
+    if (std::none_of(s.begin(), s.end(), [](unsigned char c) { return c < 0x20 || c >= 0x7f; }))
       continue;
     for (const char* ctl : {"; ", "\\n", " ", "", "?", "\\x0a", "\\u000a"}) {
       for (int high = 0; high < 3; ++high) {
@@ -358,7 +359,8 @@ inline std::string error_line_problem(const std::string& err,
       if (fs::is_regular_file(rest.substr(0, colon), ec)) after = colon;
     }
   }
-  if (after == std::string::npos) return "the line does not start with a known SOURCE followed by ':'";
+  if (after == std::string::npos)
+    return "the line does not start with a known SOURCE followed by ':'";
   std::size_t p = after + 1;
   while (p < rest.size() && std::isdigit(static_cast<unsigned char>(rest[p]))) ++p;  // [:LINE]
   if (p > after + 1) {

@@ -55,7 +55,7 @@ using Json = nlohmann::ordered_json;
 constexpr std::uint64_t kSeed = 0x5CA1E3A8u;
 constexpr int kConfigCases = 1800;
 constexpr int kTaskCases = 700;
-constexpr int kCommandCases = 300;  // each one or two processes (run/plan + check-config)
+constexpr int kCommandCases = 300;      // each one or two processes (run/plan + check-config)
 constexpr double kCaseTimeout = 10;     // in process, seconds per case
 constexpr double kCommandTimeout = 20;  // per whole command
 
@@ -140,19 +140,108 @@ std::string printable(const std::string& s, std::size_t limit = 300) {
 // ---- raw values ------------------------------------------------------------------------------
 
 std::vector<std::string> yaml_raw_values() {
-  std::vector<std::string> v = {
-      "0", "-0", "-0.0", "1", "-1", "0.5", "2", "3.5", "7", "64", "1000", "1e999", "-1e999",
-      "1e308", "-1e308", "1.7976931348623157e308", "1e-300", "4.9e-324", "-1e-300", "1e18",
-      "9007199254740993", "2147483648", "-2147483649", "18446744073709551616",
-      "123456789012345678901234567890", "1e9", ".nan", ".NaN", "nan", "NaN", ".inf", "-.inf",
-      "inf", "0x1F", "0o17", "1_000", "+1", "1.", ".5", "1e", "--1", "true", "false", "yes",
-      "~", "null", "''", "\"\"", "[]", "{}", "[1]", "[1, 2, 3]", "[[1, 2], [3]]", "{a: 1}",
-      "[1e999]", "[.nan, 1]", "[-100, 100]", "[1, -1]", "[0, 0]", "[1e-300, 1e300]", "abc",
-      "drone", "rozum", "scalempa", "28nm", "../../etc/passwd", "/dev/null", "/tmp", "/",
-      "configs/drone.yaml", "\xff", "\xff\xfe", "\xc3", "\"\\xff\"", "\"a\\nb\"", "\"\\0\"",
-      "\xc3\xa9", "&a 1", "*a", "!!str 1", "!!binary AAAA", "!!float 1", "!!int 1.5", "!foo 1",
-      "|", ">", "@", "`", "%", "{", "[", "]", "}", "a: b", "\"unterminated", "'unterminated",
-      "[1, [2, [3, [4]]]]", "{robot: drone}", "- 1", "? a", ",", "\t1"};
+  std::vector<std::string> v = {"0",
+                                "-0",
+                                "-0.0",
+                                "1",
+                                "-1",
+                                "0.5",
+                                "2",
+                                "3.5",
+                                "7",
+                                "64",
+                                "1000",
+                                "1e999",
+                                "-1e999",
+                                "1e308",
+                                "-1e308",
+                                "1.7976931348623157e308",
+                                "1e-300",
+                                "4.9e-324",
+                                "-1e-300",
+                                "1e18",
+                                "9007199254740993",
+                                "2147483648",
+                                "-2147483649",
+                                "18446744073709551616",
+                                "123456789012345678901234567890",
+                                "1e9",
+                                ".nan",
+                                ".NaN",
+                                "nan",
+                                "NaN",
+                                ".inf",
+                                "-.inf",
+                                "inf",
+                                "0x1F",
+                                "0o17",
+                                "1_000",
+                                "+1",
+                                "1.",
+                                ".5",
+                                "1e",
+                                "--1",
+                                "true",
+                                "false",
+                                "yes",
+                                "~",
+                                "null",
+                                "''",
+                                "\"\"",
+                                "[]",
+                                "{}",
+                                "[1]",
+                                "[1, 2, 3]",
+                                "[[1, 2], [3]]",
+                                "{a: 1}",
+                                "[1e999]",
+                                "[.nan, 1]",
+                                "[-100, 100]",
+                                "[1, -1]",
+                                "[0, 0]",
+                                "[1e-300, 1e300]",
+                                "abc",
+                                "drone",
+                                "rozum",
+                                "scalempa",
+                                "28nm",
+                                "../../etc/passwd",
+                                "/dev/null",
+                                "/tmp",
+                                "/",
+                                "configs/drone.yaml",
+                                "\xff",
+                                "\xff\xfe",
+                                "\xc3",
+                                "\"\\xff\"",
+                                "\"a\\nb\"",
+                                "\"\\0\"",
+                                "\xc3\xa9",
+                                "&a 1",
+                                "*a",
+                                "!!str 1",
+                                "!!binary AAAA",
+                                "!!float 1",
+                                "!!int 1.5",
+                                "!foo 1",
+                                "|",
+                                ">",
+                                "@",
+                                "`",
+                                "%",
+                                "{",
+                                "[",
+                                "]",
+                                "}",
+                                "a: b",
+                                "\"unterminated",
+                                "'unterminated",
+                                "[1, [2, [3, [4]]]]",
+                                "{robot: drone}",
+                                "- 1",
+                                "? a",
+                                ",",
+                                "\t1"};
   v.push_back(std::string(10000, 'x'));
   v.push_back("\"" + std::string(5000, '\\') + "\"");
   std::string many = "[";
@@ -162,15 +251,63 @@ std::vector<std::string> yaml_raw_values() {
 }
 
 std::vector<std::string> json_raw_values() {
-  std::vector<std::string> v = {
-      "0", "-0", "-0.0", "1", "-1", "0.5", "1e999", "-1e999", "1e308", "-1e308", "1e-320",
-      "1e-300", "NaN", "Infinity", "-Infinity", "nan", "2147483648", "9223372036854775808",
-      "18446744073709551616", "-9223372036854775809", "1e18", "123456789012345678901234567890",
-      "true", "false", "null", "\"\"", "\"x\"", "\"1\"", "[]", "{}", "[1]", "[1, 2]",
-      "[1, 2, 3, 4]", "[[1,2,3],[4,5,6]]", "[[1,2,3],[4,5,6],[7,8,9]]", "[[0,0,0],[0,0,0],[0,0,0]]",
-      "[[2,0,0],[0,2,0],[0,0,2]]", "[1e999, 0, 0]", "[0, 0, 0]", "[-1, -1, -1]", "[1e300, 1, 1]",
-      "\"\xff\"", "\"\\ud800\"", "\"\xc3\"", "01", "+1", ".5", "1.", "1e", "--1", "0x10",
-      "\"scalempa-tasks\"", "\"drone\"", "\"rozum\"", "{\"a\":1}", "[null]", "[true]"};
+  std::vector<std::string> v = {"0",
+                                "-0",
+                                "-0.0",
+                                "1",
+                                "-1",
+                                "0.5",
+                                "1e999",
+                                "-1e999",
+                                "1e308",
+                                "-1e308",
+                                "1e-320",
+                                "1e-300",
+                                "NaN",
+                                "Infinity",
+                                "-Infinity",
+                                "nan",
+                                "2147483648",
+                                "9223372036854775808",
+                                "18446744073709551616",
+                                "-9223372036854775809",
+                                "1e18",
+                                "123456789012345678901234567890",
+                                "true",
+                                "false",
+                                "null",
+                                "\"\"",
+                                "\"x\"",
+                                "\"1\"",
+                                "[]",
+                                "{}",
+                                "[1]",
+                                "[1, 2]",
+                                "[1, 2, 3, 4]",
+                                "[[1,2,3],[4,5,6]]",
+                                "[[1,2,3],[4,5,6],[7,8,9]]",
+                                "[[0,0,0],[0,0,0],[0,0,0]]",
+                                "[[2,0,0],[0,2,0],[0,0,2]]",
+                                "[1e999, 0, 0]",
+                                "[0, 0, 0]",
+                                "[-1, -1, -1]",
+                                "[1e300, 1, 1]",
+                                "\"\xff\"",
+                                "\"\\ud800\"",
+                                "\"\xc3\"",
+                                "01",
+                                "+1",
+                                ".5",
+                                "1.",
+                                "1e",
+                                "--1",
+                                "0x10",
+                                "\"scalempa-tasks\"",
+                                "\"drone\"",
+                                "\"rozum\"",
+                                "{\"a\":1}",
+                                "[null]",
+                                "[true]"};
   v.push_back("\"" + std::string(10000, 'x') + "\"");
   std::string deep;
   for (int i = 0; i < 300; ++i) deep += "[";
@@ -268,8 +405,8 @@ Mutated mutate_tree(Rng& rng, Json j, const std::vector<std::string>& raws,
       }
       case 1: {  // rename a key
         if (!par.is_object()) break;
-        static const std::vector<std::string> forms = {"x", "UPPER", "", " ", ":", "\xff", "~",
-                                                       "<<", "1", "\"a\\nb\"", "other", "dup"};
+        static const std::vector<std::string> forms = {
+            "x", "UPPER", "", " ", ":", "\xff", "~", "<<", "1", "\"a\\nb\"", "other", "dup"};
         const std::string f = rng.pick(forms);
         std::string raw;
         if (f == "x") {
@@ -385,9 +522,31 @@ std::vector<std::string> split_lines(const std::string& t) {
 }
 
 std::string mutate_text(Rng& rng, std::string t, std::string& desc) {
-  static const std::vector<std::string> inserts = {
-      "\xff", std::string(1, '\0'), "\t", ":", ": ", "- ", "[", "{", "&a ", "*a", "!!", "%YAML 1.2\n",
-      "---\n", "...\n", "\n", "  ", "#", "\"", "'", "\r", "\xef\xbb\xbf", "\xc3", "? ", "|\n", "<<: *a\n"};
+  static const std::vector<std::string> inserts = {"\xff",
+                                                   std::string(1, '\0'),
+                                                   "\t",
+                                                   ":",
+                                                   ": ",
+                                                   "- ",
+                                                   "[",
+                                                   "{",
+                                                   "&a ",
+                                                   "*a",
+                                                   "!!",
+                                                   "%YAML 1.2\n",
+                                                   "---\n",
+                                                   "...\n",
+                                                   "\n",
+                                                   "  ",
+                                                   "#",
+                                                   "\"",
+                                                   "'",
+                                                   "\r",
+                                                   "\xef\xbb\xbf",
+                                                   "\xc3",
+                                                   "? ",
+                                                   "|\n",
+                                                   "<<: *a\n"};
   const int ops = 1 + static_cast<int>(rng.below(2));
   for (int op = 0; op < ops; ++op) {
     auto lines = split_lines(t);
@@ -661,9 +820,9 @@ bool is_size_key(const std::string& k) {
 }
 
 std::string small_or_invalid(Rng& rng) {
-  static const std::vector<std::string> v = {"0",   "-1",    "1",     "2",    "0.5",  "1e999",
-                                             ".nan", "abc",  "[]",    "{}",   "-0",   "~",
-                                             "''",  "1.5",   "-1e999", "true", "\xff", "3"};
+  static const std::vector<std::string> v = {"0",    "-1",  "1",      "2",    "0.5",  "1e999",
+                                             ".nan", "abc", "[]",     "{}",   "-0",   "~",
+                                             "''",   "1.5", "-1e999", "true", "\xff", "3"};
   return rng.pick(v);
 }
 
@@ -672,13 +831,20 @@ std::string mutate_key(Rng& rng, const std::vector<std::string>& keys) {
   std::string k = pick_spread(rng, keys, '.');
   if (!rng.chance(0.12)) return k;
   switch (rng.below(7)) {
-    case 0: return k + "x";
-    case 1: return k + ".extra";
-    case 2: return "planner.time_limit_s";
-    case 3: return k.substr(0, k.size() / 2);
-    case 4: return k + "\n";
-    case 5: return "robot.joints.99.limits";
-    default: return "." + k;
+    case 0:
+      return k + "x";
+    case 1:
+      return k + ".extra";
+    case 2:
+      return "planner.time_limit_s";
+    case 3:
+      return k.substr(0, k.size() / 2);
+    case 4:
+      return k + "\n";
+    case 5:
+      return "robot.joints.99.limits";
+    default:
+      return "." + k;
   }
 }
 
@@ -758,8 +924,8 @@ ConfigCase make_config_case(int i) {
     c.desc = "load_run_config(configs/" + in.name + ".yaml) with";
     for (const auto& s : c.set_args) c.desc += " --set " + shell_quote(s);
   } else if (mode < 6) {
-    const Mutated m =
-        mutate_tree(rng, in.resolved, raws, [](const Json& j) { return to_yaml(j); }, true);
+    const Mutated m = mutate_tree(
+        rng, in.resolved, raws, [](const Json& j) { return to_yaml(j); }, true);
     c.text = m.text;
     c.desc = "resolved " + in.name + " config, " + m.desc;
     if (rng.chance(0.3)) {
@@ -792,8 +958,8 @@ TaskCase make_task_case(int i) {
   c.robot = static_cast<int>(rng.below(4));
   const RobotInputs& in = inputs()[static_cast<std::size_t>(c.robot)];
   if (rng.chance(0.7)) {
-    const Mutated m =
-        mutate_tree(rng, in.tasks, raws, [](const Json& j) { return j.dump(1); }, false);
+    const Mutated m = mutate_tree(
+        rng, in.tasks, raws, [](const Json& j) { return j.dump(1); }, false);
     c.text = m.text;
     c.desc = in.name + " task set, " + m.desc;
     if (rng.chance(0.2)) {
@@ -832,8 +998,8 @@ class Fuzz : public ::testing::Test {
         ++t.clean;
       } else {
         ++t.failures;
-        ADD_FAILURE() << what << " case " << i << ": " << o.detail << "\n  reproduce: "
-                      << reproduce(static_cast<int>(i));
+        ADD_FAILURE() << what << " case " << i << ": " << o.detail
+                      << "\n  reproduce: " << reproduce(static_cast<int>(i));
       }
     }
     total().add(t);
@@ -869,21 +1035,23 @@ TEST_F(Fuzz, ConfigsInProcess) {
       if (path != in.config_path) fs::remove(path, ec);
       return judge_input_error(e.what(), sources);
     } catch (const std::exception& e) {
-      return {2, std::string("not an InputError: ") + typeid(e).name() + ": " + printable(e.what())};
+      return {2,
+              std::string("not an InputError: ") + typeid(e).name() + ": " + printable(e.what())};
     } catch (...) {
       return {2, "an exception that is not a std::exception"};
     }
   });
-  report("configs in process", results,
-         [&](int i) {
-           const ConfigCase c = make_config_case(i);
-           if (c.text.empty() && !c.set_args.empty()) return c.desc;
-           const fs::path saved = failure_dir() / ("config-" + std::to_string(i) + ".yaml");
-           std::ofstream(saved, std::ios::binary) << c.text;
-           return c.desc + "\n  input saved: " + saved.string() +
-                  " (scalempa check-config " + saved.string() + ")";
-         },
-         now_s() - start);
+  report(
+      "configs in process", results,
+      [&](int i) {
+        const ConfigCase c = make_config_case(i);
+        if (c.text.empty() && !c.set_args.empty()) return c.desc;
+        const fs::path saved = failure_dir() / ("config-" + std::to_string(i) + ".yaml");
+        std::ofstream(saved, std::ios::binary) << c.text;
+        return c.desc + "\n  input saved: " + saved.string() + " (scalempa check-config " +
+               saved.string() + ")";
+      },
+      now_s() - start);
 }
 
 TEST_F(Fuzz, TaskSetsInProcess) {
@@ -910,16 +1078,17 @@ TEST_F(Fuzz, TaskSetsInProcess) {
     fs::remove(path, ec);
     return out;
   });
-  report("task sets in process", results,
-         [&](int i) {
-           const TaskCase c = make_task_case(i);
-           const fs::path saved = failure_dir() / ("tasks-" + std::to_string(i) + ".json");
-           std::ofstream(saved, std::ios::binary) << c.text;
-           return c.desc + "\n  input saved: " + saved.string() + " (scalempa plan configs/" +
-                  inputs()[static_cast<std::size_t>(c.robot)].name + ".yaml --tasks " +
-                  saved.string() + " --planner grid --report /tmp/r.json)";
-         },
-         now_s() - start);
+  report(
+      "task sets in process", results,
+      [&](int i) {
+        const TaskCase c = make_task_case(i);
+        const fs::path saved = failure_dir() / ("tasks-" + std::to_string(i) + ".json");
+        std::ofstream(saved, std::ios::binary) << c.text;
+        return c.desc + "\n  input saved: " + saved.string() + " (scalempa plan configs/" +
+               inputs()[static_cast<std::size_t>(c.robot)].name + ".yaml --tasks " +
+               saved.string() + " --planner grid --report /tmp/r.json)";
+      },
+      now_s() - start);
 }
 
 // ---- whole commands --------------------------------------------------------------------------
@@ -932,23 +1101,23 @@ std::vector<std::vector<std::string>> printed_keys() {
     std::vector<std::string> keys;
     if (r.exit_code == 0) {
       const YAML::Node root = YAML::Load(r.out);
-      std::function<void(const YAML::Node&, const std::string&)> walk =
-          [&](const YAML::Node& n, const std::string& at) {
-            if (n.IsMap()) {
-              for (auto it = n.begin(); it != n.end(); ++it) {
-                const std::string p = at.empty() ? it->first.Scalar() : at + "." + it->first.Scalar();
-                keys.push_back(p);
-                walk(it->second, p);
-              }
-            } else if (n.IsSequence()) {
-              for (std::size_t i = 0; i < n.size(); ++i) {
-                if (!n[i].IsMap()) continue;
-                const std::string p = at + "." + std::to_string(i);
-                keys.push_back(p);
-                walk(n[i], p);
-              }
-            }
-          };
+      std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& n,
+                                                                            const std::string& at) {
+        if (n.IsMap()) {
+          for (auto it = n.begin(); it != n.end(); ++it) {
+            const std::string p = at.empty() ? it->first.Scalar() : at + "." + it->first.Scalar();
+            keys.push_back(p);
+            walk(it->second, p);
+          }
+        } else if (n.IsSequence()) {
+          for (std::size_t i = 0; i < n.size(); ++i) {
+            if (!n[i].IsMap()) continue;
+            const std::string p = at + "." + std::to_string(i);
+            keys.push_back(p);
+            walk(n[i], p);
+          }
+        }
+      };
       walk(root, "");
     }
     keys.push_back("planner.time_limit_s");
@@ -975,24 +1144,26 @@ CommandCase make_command_case(int i, const std::vector<std::vector<std::string>>
   const auto out = [&](const std::string& name) { return (dir / name).string(); };
   const int kind = static_cast<int>(rng.below(100));
   if (kind >= 85) {  // gen-tasks
-    static const std::vector<std::string> robots = {"drone", "rozum", "viperx300", "baxter",
-                                                    "",      "nobot", "../robots/drone", "\xff",
-                                                    "drone.yaml", "/dev/null"};
-    static const std::vector<std::string> nums = {"0",    "1",   "2",      "-1",    "1.5",
-                                                  "1e999", "nan", "abc",    "",      "1e308",
-                                                  "-0",   "0x10", "2147483648", "1e-300", "40"};
-    c.args = {"gen-tasks", "--robot", rng.chance(0.8) ? std::string(kRobots[robot]) : rng.pick(robots)};
+    static const std::vector<std::string> robots = {
+        "drone", "rozum",           "viperx300", "baxter",     "",
+        "nobot", "../robots/drone", "\xff",      "drone.yaml", "/dev/null"};
+    static const std::vector<std::string> nums = {"0",     "1",    "2",          "-1",     "1.5",
+                                                  "1e999", "nan",  "abc",        "",       "1e308",
+                                                  "-0",    "0x10", "2147483648", "1e-300", "40"};
+    c.args = {"gen-tasks", "--robot",
+              rng.chance(0.8) ? std::string(kRobots[robot]) : rng.pick(robots)};
     if (c.args[2] == "drone" || rng.chance(0.1)) {
-      c.args.insert(c.args.end(), {"--workspace", rng.chance(0.5) ? rng.pick(nums)
-                                                                   : scaled(rng, 160)});
+      c.args.insert(c.args.end(),
+                    {"--workspace", rng.chance(0.5) ? rng.pick(nums) : scaled(rng, 160)});
     }
-    c.args.insert(c.args.end(), {"--obstacles", rng.chance(0.6) ? std::to_string(rng.below(20))
-                                                                 : rng.pick(nums)});
+    c.args.insert(c.args.end(), {"--obstacles",
+                                 rng.chance(0.6) ? std::to_string(rng.below(20)) : rng.pick(nums)});
     c.args.insert(c.args.end(),
                   {"--tasks", rng.chance(0.7) ? std::to_string(1 + rng.below(2)) : rng.pick(nums)});
-    c.args.insert(c.args.end(),
-                  {"--seed", rng.chance(0.6) ? std::to_string(rng.next() % 100000) : rng.pick(nums)});
-    if (rng.chance(0.3)) c.args.insert(c.args.end(), {"--max-tries", rng.chance(0.5) ? "5" : rng.pick(nums)});
+    c.args.insert(c.args.end(), {"--seed", rng.chance(0.6) ? std::to_string(rng.next() % 100000)
+                                                           : rng.pick(nums)});
+    if (rng.chance(0.3))
+      c.args.insert(c.args.end(), {"--max-tries", rng.chance(0.5) ? "5" : rng.pick(nums)});
     if (rng.chance(0.3)) c.args.push_back("--axis-aligned");
     const int o = static_cast<int>(rng.below(10));
     const std::string target = o == 0 ? out("nodir/t.json") : o == 1 ? dir.string() : out("t.json");
@@ -1006,10 +1177,12 @@ CommandCase make_command_case(int i, const std::vector<std::vector<std::string>>
   const bool plausible = rng.chance(0.5);
   const int n = plausible ? 1 : 1 + static_cast<int>(rng.below(3));
   for (int k = 0; k < n; ++k) {
-    const std::string key = plausible ? pick_spread(rng, keys[robot], '.') : mutate_key(rng, keys[robot]);
+    const std::string key =
+        plausible ? pick_spread(rng, keys[robot], '.') : mutate_key(rng, keys[robot]);
     if (key == "workload.tasks" || key == "planner.max_iterations") continue;
-    sets.push_back(key + "=" + (plausible ? plausible_value(rng, key, in.resolved, raws)
-                                          : mutate_value(rng, key, in.resolved, raws)));
+    sets.push_back(key + "=" +
+                   (plausible ? plausible_value(rng, key, in.resolved, raws)
+                              : mutate_value(rng, key, in.resolved, raws)));
   }
   c.args = {cmd, in.config_path};
   for (const auto& s : sets) c.args.insert(c.args.end(), {"--set", s});
@@ -1138,8 +1311,9 @@ TEST_F(Fuzz, WholeCommands) {
   b.join();
   std::vector<Outcome> flat;
   for (const auto& v : results) flat.insert(flat.end(), v.begin(), v.end());
-  report("whole commands", flat, [](int) { return std::string("the command line above"); },
-         now_s() - start);
+  report(
+      "whole commands", flat, [](int) { return std::string("the command line above"); },
+      now_s() - start);
 }
 
 }  // namespace
