@@ -248,5 +248,13 @@ TEST_F(CliTest, UnknownCommand) {
   EXPECT_EQ(r.out, "");
 }
 
+TEST_F(CliTest, PlannerFeatureContradictingTheVariantNamesBothKeys) {
+  expect_rejected("check-config " + quote(kConfigs + "/drone.yaml") +
+                      " --set architecture.neighbor_search.variant=brute"
+                      " --set planner.features.grid_neighbor_search=true",
+                  "planner.features.grid_neighbor_search: true contradicts "
+                  "architecture.neighbor_search.variant 'brute'");
+}
+
 }  // namespace
 }  // namespace scalempa

@@ -343,5 +343,38 @@ TEST_F(ConfigTest, ResolvedConfigRoundTrips) {
   EXPECT_EQ(resolved_config_json(load_run_config(f)), resolved_config_json(d));
 }
 
+TEST_F(ConfigTest, ParallelismSetsEveryFactorUnlessItIsGiven) {
+  const RunConfig c = load_run_config(shipped("drone"), sets({"architecture.parallelism=4"}));
+  EXPECT_EQ(c.planner.samples_per_batch, 4);
+  EXPECT_EQ(c.architecture.sampling.lfsr_lanes, 4);
+  EXPECT_EQ(c.architecture.neighbor_search.lanes, 4);
+  EXPECT_EQ(c.architecture.collision_check.units, 4);
+  // A factor given on its own keeps its value; the others follow the knob.
+  const RunConfig d =
+      load_run_config(shipped("drone"),
+                      sets({"architecture.parallelism=8", "architecture.collision_check.units=1"}));
+  EXPECT_EQ(d.architecture.collision_check.units, 1);
+  EXPECT_EQ(d.architecture.neighbor_search.lanes, 8);
+  EXPECT_EQ(d.planner.samples_per_batch, 8);
+  // The presets are the knob.
+  for (int n : {1, 2, 4, 8}) {
+    const std::string preset = "architecture=scalempa-p" + std::to_string(n);
+    const RunConfig p = load_run_config(shipped("viperx300"), sets({preset.c_str()}));
+    EXPECT_EQ(p.planner.samples_per_batch, n) << preset;
+    EXPECT_EQ(p.architecture.collision_check.units, n) << preset;
+  }
+}
+
+TEST_F(ConfigTest, KeyOriginsBlameTheLineThatSetAValue) {
+  const std::string f = write("o.yaml", "robot: drone\nplanner:\n  stride: 3\n");
+  const RunConfig c = load_run_config(f, sets({"workload.obstacles=3"}));
+  EXPECT_EQ(c.origins.source("planner.stride"), f + ":3");
+  EXPECT_EQ(c.origins.source("workload.obstacles"), "--set workload.obstacles=3");
+  // A key left at its default is blamed on its section (where the section's keys start), or on
+  // the config that left the section out.
+  EXPECT_EQ(c.origins.source("planner.max_iterations"), f + ":3");
+  EXPECT_EQ(c.origins.source("architecture.clock_mhz"), f);
+}
+
 }  // namespace
 }  // namespace scalempa
