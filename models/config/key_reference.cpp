@@ -3,14 +3,10 @@
 #include <sstream>
 #include <vector>
 
+#include "models/util/number_text.h"
+
 namespace scalempa {
 namespace {
-
-std::string show(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
-}
 
 class ReferenceWriter : public ConfigVisitor {
  public:
@@ -18,7 +14,7 @@ class ReferenceWriter : public ConfigVisitor {
 
   using ConfigVisitor::integer;
   void number(const char* key, double& value, Range range, const char* doc) override {
-    row(key, show(value), range.describe(), doc);
+    row(key, number_text(value), range.describe(), doc);
   }
   void integer(const char* key, std::int64_t& value, Range range, const char* doc) override {
     row(key, std::to_string(value), "whole, " + range.describe(), doc);
@@ -35,7 +31,7 @@ class ReferenceWriter : public ConfigVisitor {
   void numbers(const char* key, std::vector<double>& value, int size, Range range,
                const char* doc) override {
     std::string v = "[";
-    for (std::size_t i = 0; i < value.size(); ++i) v += (i ? ", " : "") + show(value[i]);
+    for (std::size_t i = 0; i < value.size(); ++i) v += (i ? ", " : "") + number_text(value[i]);
     row(key, v + "]",
         (size >= 0 ? std::to_string(size) + " numbers, each " : "numbers, each ") +
             range.describe(),

@@ -1,9 +1,9 @@
 #include "models/power/tech_table.h"
 
 #include <algorithm>
-#include <sstream>
 
 #include "models/util/input_error.h"
+#include "models/util/number_text.h"
 
 namespace scalempa {
 
@@ -28,12 +28,6 @@ bool TechTable::distinct_sram_rows() const {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream o;
-  o << x;
-  return o.str();
-}
-
 SramFigures mix(const SramFigures& a, const SramFigures& b, double t) {
   return {a.read_pj + t * (b.read_pj - a.read_pj), a.write_pj + t * (b.write_pj - a.write_pj),
           a.leakage_uw + t * (b.leakage_uw - a.leakage_uw),
@@ -55,9 +49,10 @@ SramFigures at_width(const TechTable& t, double width, double kb) {
   const double lo = rows.front()->capacity_kb;
   const double hi = rows.back()->capacity_kb;
   if (kb < lo || kb > hi) {
-    throw InputError("technology table '" + t.name + "': no SRAM row for a " + num(kb) +
-                     " KB macro of " + num(width) + "-bit words (the " + num(width) +
-                     "-bit rows cover " + num(lo) + " to " + num(hi) + " KB)");
+    throw InputError("technology table '" + t.name + "': no SRAM row for a " + number_text(kb) +
+                     " KB macro of " + number_text(width) + "-bit words (the " +
+                     number_text(width) + "-bit rows cover " + number_text(lo) + " to " +
+                     number_text(hi) + " KB)");
   }
   for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
     const SramRow& a = *rows[i];
@@ -82,9 +77,9 @@ SramFigures sram_figures(const TechTable& t, double kb, double width) {
     if (r.width_bits >= width && (above < 0 || r.width_bits < above)) above = r.width_bits;
   }
   if (below < 0 || above < 0) {
-    throw InputError("technology table '" + t.name + "': no SRAM row for " + num(width) +
-                     "-bit words (the table covers " + num(narrowest) + " to " + num(widest) +
-                     " bits)");
+    throw InputError("technology table '" + t.name + "': no SRAM row for " + number_text(width) +
+                     "-bit words (the table covers " + number_text(narrowest) + " to " +
+                     number_text(widest) + " bits)");
   }
   const SramFigures a = at_width(t, below, kb);
   if (above == below) return a;

@@ -123,25 +123,20 @@ TEST_F(SimTest, RealDesignFinishesWithoutDeadlock) {
   // The deadlock-prone corner of the real design: every FIFO at depth 1, one lane, one unit,
   // large batches and heavy backpressure. It must still finish (no configuration that
   // deadlocks was found in a sweep of such corners).
-  const RunConfig tight = load_config("drone",
-                                      {{"planner.samples_per_batch", "8"},
-                                       {"architecture.neighbor_search.lanes", "1"},
-                                       {"architecture.collision_check.units", "1"},
-                                       {"architecture.fifos.search_jobs", "1"},
-                                       {"architecture.fifos.ns_collect", "1"},
-                                       {"architecture.fifos.ns_distance", "1"},
-                                       {"architecture.fifos.ns_finish", "1"},
-                                       {"architecture.fifos.ns_dedup", "1"},
-                                       {"architecture.fifos.cc_gather", "1"},
-                                       {"architecture.fifos.cc_load", "1"},
-                                       {"architecture.fifos.cc_sat", "1"},
-                                       {"architecture.fifos.extensions", "1"},
-                                       {"architecture.fifos.cc_check_points", "1"},
-                                       {"architecture.fifos.refinement", "1"},
-                                       {"architecture.fifos.cc_requests", "1"},
-                                       {"architecture.fifos.cc_responses", "1"},
-                                       {"architecture.backpressure.probability", "0.5"}},
-                                      2);
+  const RunConfig tight =
+      load_config("drone",
+                  with_stage_depth({{"planner.samples_per_batch", "8"},
+                                    {"architecture.neighbor_search.lanes", "1"},
+                                    {"architecture.collision_check.units", "1"},
+                                    {"architecture.fifos.search_jobs", "1"},
+                                    {"architecture.fifos.extensions", "1"},
+                                    {"architecture.fifos.cc_check_points", "1"},
+                                    {"architecture.fifos.refinement", "1"},
+                                    {"architecture.fifos.cc_requests", "1"},
+                                    {"architecture.fifos.cc_responses", "1"},
+                                    {"architecture.backpressure.probability", "0.5"}},
+                                   1),
+                  2);
   const Workload tight_workload = make_workload(tight);
   const SimRunResult t = run_sim(tight, tight_workload);
   EXPECT_FALSE(t.deadlock) << t.deadlock_report;

@@ -26,6 +26,15 @@ inline void fresh_context() {
   sc_core::sc_default_global_context = sc_core::sc_curr_simcontext;
 }
 
+// Every pipeline-stage buffer (the per-lane and per-unit FIFOs and ns_dedup) at `depth`, added to
+// `overrides`.
+inline Overrides with_stage_depth(Overrides overrides, int depth) {
+  for (const char* f :
+       {"ns_collect", "ns_distance", "ns_finish", "ns_dedup", "cc_gather", "cc_load", "cc_sat"})
+    overrides[std::string("architecture.fifos.") + f] = std::to_string(depth);
+  return overrides;
+}
+
 // configs/NAME.yaml (drone, viperx300, rozum, baxter) with `overrides` ("a.b.c" -> YAML value)
 // and workload.tasks set to `tasks` unless the overrides set it.
 inline RunConfig load_config(const std::string& name, Overrides overrides = {}, int tasks = 2) {

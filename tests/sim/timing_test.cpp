@@ -70,17 +70,11 @@ TEST_F(SimTest, HalvingSatResourcesCostsCyclesInThePaperDesign) {
 // once). Measured on 2 drone tasks when written: cycles 867430 -> 1540015 (1 SAT unit) / 1203772
 // (39 multipliers), cc_check_points full stalls 334462 -> 619082 / 476158.
 TEST_F(SimTest, HalvingSatResourcesFillsTheCheckPointQueueWhenSatBound) {
-  const Overrides sat_bound = {{"architecture.collision_check.variant", "brute"},
-                               {"architecture.collision_check.units", "1"},
-                               {"architecture.fifos.ns_collect", "1"},
-                               {"architecture.fifos.ns_distance", "1"},
-                               {"architecture.fifos.ns_finish", "1"},
-                               {"architecture.fifos.ns_dedup", "1"},
-                               {"architecture.fifos.cc_gather", "1"},
-                               {"architecture.fifos.cc_load", "1"},
-                               {"architecture.fifos.cc_sat", "1"},
-                               {"architecture.fifos.cc_check_points", "8"},
-                               {"planner.samples_per_batch", "4"}};
+  const Overrides sat_bound = with_stage_depth({{"architecture.collision_check.variant", "brute"},
+                                                {"architecture.collision_check.units", "1"},
+                                                {"architecture.fifos.cc_check_points", "8"},
+                                                {"planner.samples_per_batch", "4"}},
+                                               1);
   const TimedRun base = run("drone", sat_bound);
   const TimedRun fewer_units =
       run("drone", with(sat_bound, {{"architecture.collision_check.sat_units", "1"}}));
@@ -112,22 +106,10 @@ TEST_F(SimTest, HalvingSatResourcesFillsTheCheckPointQueueWhenSatBound) {
 TEST_F(SimTest, FifoDepthChangesStallsAndCyclesNotThePlan) {
   for (const std::string robot : {"drone", "rozum"}) {
     SCOPED_TRACE(robot);
-    const TimedRun shallow = run(robot, {{"architecture.fifos.ns_collect", "1"},
-                                         {"architecture.fifos.ns_distance", "1"},
-                                         {"architecture.fifos.ns_finish", "1"},
-                                         {"architecture.fifos.ns_dedup", "1"},
-                                         {"architecture.fifos.cc_gather", "1"},
-                                         {"architecture.fifos.cc_load", "1"},
-                                         {"architecture.fifos.cc_sat", "1"},
-                                         {"architecture.fifos.cc_check_points", "1"}});
-    const TimedRun deep = run(robot, {{"architecture.fifos.ns_collect", "8"},
-                                      {"architecture.fifos.ns_distance", "8"},
-                                      {"architecture.fifos.ns_finish", "8"},
-                                      {"architecture.fifos.ns_dedup", "8"},
-                                      {"architecture.fifos.cc_gather", "8"},
-                                      {"architecture.fifos.cc_load", "8"},
-                                      {"architecture.fifos.cc_sat", "8"},
-                                      {"architecture.fifos.cc_check_points", "8"}});
+    const TimedRun shallow =
+        run(robot, with_stage_depth({{"architecture.fifos.cc_check_points", "1"}}, 1));
+    const TimedRun deep =
+        run(robot, with_stage_depth({{"architecture.fifos.cc_check_points", "8"}}, 8));
     const std::int64_t stalls1 = total_full_stalls(shallow.sim),
                        stalls8 = total_full_stalls(deep.sim);
     std::printf(
