@@ -236,7 +236,7 @@ TEST_F(CliTest, GenTasksBadArguments) {
   expect_rejected("gen-tasks --robot drone --obstacles two --out t.json",
                   "--obstacles two: expected a number");
   expect_rejected("gen-tasks --robot drone --obstacles 2 --tasks 0 --out t.json",
-                  "--tasks 0: must be >= 1");
+                  "--tasks 0: must be from 1 to 100000");
   expect_rejected("gen-tasks --robot drone --obstacles 2 --colour red --out t.json",
                   "--colour: unknown option");
 }

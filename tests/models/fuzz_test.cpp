@@ -52,7 +52,10 @@ namespace fs = std::filesystem;
 using namespace cli_harness;
 using Json = nlohmann::ordered_json;
 
-constexpr std::uint64_t kSeed = 0x5CA1E3A8u;
+// Fixed, so the suite is deterministic; SCALEMPA_FUZZ_SEED=N explores other cases by hand.
+const std::uint64_t kSeed = std::getenv("SCALEMPA_FUZZ_SEED")
+                                ? std::strtoull(std::getenv("SCALEMPA_FUZZ_SEED"), nullptr, 0)
+                                : 0x5CA1E3A8u;
 constexpr int kConfigCases = 1800;
 constexpr int kTaskCases = 700;
 constexpr int kCommandCases = 300;      // each one or two processes (run/plan + check-config)

@@ -53,8 +53,8 @@ double Args::number(const std::string& option, double fallback) const {
 
 long long Args::integer(const std::string& option, long long fallback) const {
   const double v = number(option, static_cast<double>(fallback));
-  if (v != std::floor(v))
-    throw InputError(option + " " + get(option) + ": expected a whole number");
+  if (v != std::floor(v) || std::abs(v) > 9.0e15)
+    throw InputError(option + " " + get(option) + ": expected a whole number (at most 9e15)");
   return static_cast<long long>(v);
 }
 

@@ -25,17 +25,24 @@ int cmd_gen_tasks(int argc, char** argv) {
   if (spec.kind != "drone" && args.has("--workspace")) {
     throw InputError("--workspace: only the drone takes a workspace; an arm's follows its reach");
   }
+  // The ranges of the workload keys these options stand for (models/config/workload_config.h).
   const double side = args.number("--workspace", 40);
-  if (!(side > 0)) throw InputError("--workspace " + args.get("--workspace") + ": must be > 0");
+  if (!(side > 0 && side <= 1e5))
+    throw InputError("--workspace " + args.get("--workspace") + ": must be > 0 and at most 1e5");
   GeneratorOptions o;
   o.obstacles = static_cast<int>(args.integer("--obstacles", -1));
   o.tasks = static_cast<int>(args.integer("--tasks", 50));
   o.seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
   o.axis_aligned = args.has("--axis-aligned");
   o.max_tries = static_cast<int>(args.integer("--max-tries", 10000));
-  if (o.obstacles < 0) throw InputError("--obstacles: required, a whole number >= 0");
-  if (o.tasks < 1) throw InputError("--tasks " + args.get("--tasks") + ": must be >= 1");
-  if (o.max_tries < 1) throw InputError("--max-tries: must be >= 1");
+  if (args.integer("--obstacles", -1) < 0 || args.integer("--obstacles", -1) > 100000)
+    throw InputError("--obstacles: required, a whole number from 0 to 100000");
+  if (args.integer("--tasks", 50) < 1 || args.integer("--tasks", 50) > 100000)
+    throw InputError("--tasks " + args.get("--tasks") + ": must be from 1 to 100000");
+  if (args.integer("--max-tries", 10000) < 1 || args.integer("--max-tries", 10000) > 1e7)
+    throw InputError("--max-tries " + args.get("--max-tries") + ": must be from 1 to 1e7");
+  if (args.integer("--seed", 1) < 0)
+    throw InputError("--seed " + args.get("--seed") + ": must be >= 0");
   const std::string out = args.required("--out");
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -54,8 +61,8 @@ int cmd_gen_tasks(int argc, char** argv) {
         {"workload.workspace", "--workspace"},
         {"workload.max_tries", "--max-tries"}};
     const auto it = option.find(e.key());
-    const std::string source =
-        it != option.end() ? "gen-tasks " + it->second : "--robot " + args.get("--robot");
+    const std::string source = it != option.end() ? it->second + " " + args.get(it->second)
+                                                  : "--robot " + args.get("--robot");
     throw InputError(source + ": " + e.key() + ": " + e.problem());
   }
   outputs.write(out, json_text(to_json(set), 1));
