@@ -31,9 +31,15 @@ using Args = std::vector<std::string>;
 
 // Small workloads so each command runs fast.
 const Args kSmall = {"--set", "workload.tasks=1", "--set", "planner.max_iterations=300"};
-// "Bounded" for the slow repro cases: done (exit 0 or 2) in a few seconds.
+// "Bounded" for the slow repro cases: done (exit 0 or 2) in a few seconds, where they took
+// minutes or exhausted memory before (AddressSanitizer slows the program about fivefold).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kFewSeconds = 30;
+constexpr double kKillAfter = 120;
+#else
 constexpr double kFewSeconds = 5;
 constexpr double kKillAfter = 20;
+#endif
 
 Args cat(Args a, const Args& b) {
   a.insert(a.end(), b.begin(), b.end());

@@ -658,9 +658,11 @@ std::vector<Outcome> run_isolated(int n, const std::function<Outcome(int)>& body
     const pid_t pid = fork();
     if (pid == 0) {
       close(p[0]);
+#if !defined(__SANITIZE_ADDRESS__)  // ASan's shadow memory alone is far beyond any such limit
       rlimit lim{};
       lim.rlim_cur = lim.rlim_max = 6ull << 30;  // a runaway allocation throws bad_alloc
       setrlimit(RLIMIT_AS, &lim);
+#endif
       const int devnull = open("/dev/null", O_WRONLY);
       if (devnull >= 0) {
         dup2(devnull, 1);
