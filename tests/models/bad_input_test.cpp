@@ -46,30 +46,6 @@ Args cat(Args a, const Args& b) {
   return a;
 }
 
-// The sources an error line of `args` may start with: the config file, each "--set k=v", each
-// option and its value (the task file, an output path).
-std::vector<std::string> sources_of(const Args& args) {
-  std::vector<std::string> s;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--set" && i + 1 < args.size()) {
-      s.push_back("--set " + args[++i]);
-    } else if (starts_with(a, "--")) {
-      s.push_back(a);
-      if (i + 1 < args.size() && !starts_with(args[i + 1], "--")) {
-        s.push_back(a + " " + args[i + 1]);
-        s.push_back(args[i + 1]);
-        ++i;
-      }
-    } else {
-      s.push_back(a);
-    }
-  }
-  // Longest first, so "--set a.b=1" wins over a shorter match.
-  std::sort(s.begin(), s.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
-  return s;
-}
-
 class BadInput : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = std::make_unique<TempDir>(); }
@@ -98,7 +74,7 @@ class BadInput : public ::testing::Test {
     const ProcResult r = run(args, kill_after);
     expect_sane(args, r);
     EXPECT_EQ(r.exit_code, 2) << r.describe();
-    const std::string problem = error_line_problem(r.err, sources_of(args));
+    const std::string problem = error_line_problem(r.err, command_sources(args));
     EXPECT_EQ(problem, "") << r.describe();
     for (const auto& p : parts) {
       EXPECT_NE(r.err.find(p), std::string::npos) << "'" << p << "' not in stderr: " << r.err;
@@ -120,7 +96,7 @@ class BadInput : public ::testing::Test {
     EXPECT_LE(r.seconds, max_seconds) << "not bounded: " << r.describe();
     EXPECT_EQ(temporaries(dir()), std::vector<std::string>{}) << r.describe();
     if (r.exit_code == 2) {
-      EXPECT_EQ(error_line_problem(r.err, sources_of(args)), "") << r.describe();
+      EXPECT_EQ(error_line_problem(r.err, command_sources(args)), "") << r.describe();
       EXPECT_EQ(join(entries(dir())), join(inputs)) << "leftovers after " << r.describe();
     } else if (r.exit_code == 0) {
       std::set<std::string> want = inputs;

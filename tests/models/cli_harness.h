@@ -294,6 +294,32 @@ inline bool starts_with(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
 }
 
+// The sources an error line of the command `args` (args[0] the command) may start with: the
+// config file, each "--set k=v" (and a task file one names), each option and its value.
+inline std::vector<std::string> command_sources(const std::vector<std::string>& args) {
+  std::vector<std::string> s;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--set" && i + 1 < args.size()) {
+      s.push_back("--set " + args[++i]);
+      // The task file a --set names is a source of its own.
+      const std::string tf = "workload.tasks_file=";
+      if (starts_with(args[i], tf)) s.push_back(args[i].substr(tf.size()));
+    } else if (starts_with(a, "--")) {
+      s.push_back(a);
+      if (i + 1 < args.size() && !starts_with(args[i + 1], "--")) {
+        s.push_back(a + " " + args[i + 1]);
+        s.push_back(args[i + 1]);
+        ++i;
+      }
+    } else {
+      s.push_back(a);
+    }
+  }
+  std::sort(s.begin(), s.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
+  return s;
+}
+
 // The promised failure form on stderr: exactly ONE line
 //   scalempa: error: SOURCE[:LINE]: what is wrong
 // where SOURCE is one of `sources` (config file, "--set k=v", task file, option, output path)

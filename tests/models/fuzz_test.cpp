@@ -1222,30 +1222,6 @@ CommandCase make_command_case(int i, const std::vector<std::vector<std::string>>
   return c;
 }
 
-std::vector<std::string> command_sources(const std::vector<std::string>& args) {
-  std::vector<std::string> s;
-  for (std::size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--set" && i + 1 < args.size()) {
-      s.push_back("--set " + args[++i]);
-      // The task file a --set names is a source of its own.
-      const std::string tf = "workload.tasks_file=";
-      if (starts_with(args[i], tf)) s.push_back(args[i].substr(tf.size()));
-    } else if (starts_with(a, "--")) {
-      s.push_back(a);
-      if (i + 1 < args.size() && !starts_with(args[i + 1], "--")) {
-        s.push_back(a + " " + args[i + 1]);
-        s.push_back(args[i + 1]);
-        ++i;
-      }
-    } else {
-      s.push_back(a);
-    }
-  }
-  std::sort(s.begin(), s.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
-  return s;
-}
-
 // The problems with one command's result ("" if none).
 std::string judge_command(const CommandCase& c, const ProcResult& r, const fs::path& dir) {
   const std::string cl = command_line(c.args);
