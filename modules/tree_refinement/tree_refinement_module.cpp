@@ -9,10 +9,12 @@
 
 namespace scalempa {
 
-TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, Netlist& net)
+TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, Netlist& net,
+                                           int max_in_flight)
     : sc_core::sc_module(name),
       tree_memory("tree_memory"),
       net_(net),
+      max_in_flight_(max_in_flight > 0 ? max_in_flight : net.arch.fifos.cc_responses),
       unit_(net.unit("tr.refine", "tr_refine")),
       commit_unit_(net.unit("tr.update", "tr_update")) {
   tree_memory.socket.bind(net.tree_memory->socket);
@@ -36,7 +38,7 @@ RefineMessage TreeRefinementModule::next_message() {
 
 std::vector<bool> TreeRefinementModule::check(
     const std::vector<std::pair<Config, Config>>& motions) {
-  const int credits = net_.arch.fifos.cc_responses;
+  const int credits = max_in_flight_;
   std::vector<int> tags;
   std::vector<bool> result(motions.size(), false);
   std::size_t issued = 0, done = 0;

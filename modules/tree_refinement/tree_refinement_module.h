@@ -20,7 +20,8 @@ class CollisionCheckModule;
 
 class TreeRefinementModule : public sc_core::sc_module {
  public:
-  TreeRefinementModule(sc_core::sc_module_name name, Netlist& net);
+  // `max_in_flight`: collision checks outstanding at once (0: as many as cc_responses holds).
+  TreeRefinementModule(sc_core::sc_module_name name, Netlist& net, int max_in_flight = 0);
 
   MemoryLink tree_memory;
   sc_core::sc_event task_start;  // notified by the top level once net.task is set
@@ -40,6 +41,7 @@ class TreeRefinementModule : public sc_core::sc_module {
   sc_core::sc_event buffered_;
   std::map<int, bool> responses_;
   int next_tag_ = 0;
+  int max_in_flight_;
   UnitActivity* unit_;
   UnitActivity* commit_unit_;
 };

@@ -28,6 +28,8 @@ const std::vector<Variant>& variants() {
       {"brute_ns",
        {{"architecture.neighbor_search.variant", "brute"},
         {"planner.features.grid_neighbor_search", "false"}}},
+      // T1 off: the serial Tree Refinement; the planner follows it to one sample per batch.
+      {"serial_tr", {{"architecture.tree_refinement.variant", "serial"}}},
   };
   return v;
 }
@@ -72,7 +74,7 @@ std::string param_name(const testing::TestParamInfo<Param>& info) {
 INSTANTIATE_TEST_SUITE_P(AllRobots, EquivalenceTest,
                          testing::Combine(testing::Values("drone", "drone80", "viperx300", "rozum",
                                                           "baxter"),
-                                          testing::Range(0, 5)),
+                                          testing::Range(0, 6)),
                          param_name);
 
 // The brute-force Neighbor Search keeps no node hash grid, so that grid's size must not matter:

@@ -16,6 +16,7 @@
 #include "models/planning/planner.h"
 #include "models/workload/workload.h"
 #include "modules/common/trace_recorder.h"
+#include "top/cli/checked_run.h"
 #include "top/sim/accelerator.h"
 
 namespace scalempa::simtest {
@@ -39,7 +40,8 @@ inline Overrides with_stage_depth(Overrides overrides, int depth) {
 // and workload.tasks set to `tasks` unless the overrides set it.
 inline RunConfig load_config(const std::string& name, Overrides overrides = {}, int tasks = 2) {
   overrides.emplace("workload.tasks", std::to_string(tasks));
-  return load_run_config(std::string(SCALEMPA_CONFIGS) + "/" + name + ".yaml", overrides);
+  // The commands' own path: the variants' techniques reach the planner's feature switches.
+  return load_checked_config(std::string(SCALEMPA_CONFIGS) + "/" + name + ".yaml", overrides);
 }
 
 inline Workload make_workload(const RunConfig& config) {

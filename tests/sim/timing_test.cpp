@@ -288,5 +288,28 @@ TEST_F(SimTest, BackpressureChangesCyclesNotThePlan) {
   }
 }
 
+// The ablation's T1-off is a Tree Refinement variant: selecting it makes the planner (and the
+// model) draw one sample per batch, and it keeps one motion check in flight, so the same workload
+// takes more batches and more cycles per iteration than the speculative default.
+TEST_F(SimTest, SerialTreeRefinementIsTheAblationsT1Off) {
+  const TimedRun parallel = run("drone", {});
+  const TimedRun serial = run("drone", {{"architecture.tree_refinement.variant", "serial"}});
+  EXPECT_TRUE(parallel.config.planner.features.parallel_batches);
+  EXPECT_FALSE(serial.config.planner.features.parallel_batches);
+  std::int64_t iterations[2] = {0, 0}, batches[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    for (const PlanResult& p : (k ? serial : parallel).plans) {
+      iterations[k] += p.iterations;
+      batches[k] += p.stats.batches;
+    }
+  }
+  EXPECT_EQ(batches[1], iterations[1]);  // one sample per batch
+  EXPECT_LT(batches[0], iterations[0]);
+  const double per_iteration[2] = {
+      static_cast<double>(parallel.sim.total_cycles) / static_cast<double>(iterations[0]),
+      static_cast<double>(serial.sim.total_cycles) / static_cast<double>(iterations[1])};
+  EXPECT_GT(per_iteration[1], per_iteration[0]);
+}
+
 }  // namespace
 }  // namespace scalempa::simtest

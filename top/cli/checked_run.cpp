@@ -19,20 +19,20 @@ auto blamed(const RunConfig& config, F&& f) {
   }
 }
 
-// One key per concept: the variant decides whether the planner uses the grid. The planner's
-// feature switch follows it, and may be given only if it agrees.
+// One key per concept: the variant decides whether its family's technique (T1, T2, T3) is on, for
+// the planner too. The planner's feature switch follows it, and may be given only if it agrees.
 void follow_variant(RunConfig& config, const char* family, const std::string& name,
                     const char* feature_key, bool& feature) {
-  const bool grid = variant_uses_grid(family, name);
-  if (config.origins.has(feature_key) && feature != grid) {
+  const bool on = variant_has_technique(family, name);
+  if (config.origins.has(feature_key) && feature != on) {
     const std::string variant_key = std::string("architecture.") + family + ".variant";
     throw config.origins.error(
         feature_key, std::string(feature ? "true" : "false") + " contradicts " + variant_key +
                          " '" + name + "' (" + config.origins.source(variant_key) + "), which " +
-                         (grid ? "uses" : "does not use") +
-                         " the grid; set the variant alone (the planner follows it)");
+                         (on ? "has" : "does not have") +
+                         " it; set the variant alone (the planner follows it)");
   }
-  feature = grid;
+  feature = on;
 }
 
 }  // namespace
@@ -53,6 +53,8 @@ RunConfig load_checked_config(const std::string& path, const Overrides& override
                  "planner.features.grid_neighbor_search", f.grid_neighbor_search);
   follow_variant(config, "collision_check", config.architecture.collision_check.variant,
                  "planner.features.grid_collision_check", f.grid_collision_check);
+  follow_variant(config, "tree_refinement", config.architecture.tree_refinement.variant,
+                 "planner.features.parallel_batches", f.parallel_batches);
   return config;
 }
 

@@ -21,7 +21,7 @@ Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
   const ModuleFactory search = find_variant("neighbor_search", a.neighbor_search.variant);
   const ModuleFactory collision = find_variant("collision_check", a.collision_check.variant);
   const ModuleFactory refinement = find_variant("tree_refinement", a.tree_refinement.variant);
-  net.grid_search = variant_uses_grid("neighbor_search", a.neighbor_search.variant);
+  net.grid_search = variant_has_technique("neighbor_search", a.neighbor_search.variant);
 
   const auto& m = a.memories;
   net.tree_memory = std::make_unique<TimedMemory>("exploration_tree_memory", m.exploration_tree,

@@ -4,7 +4,7 @@
 
 namespace scalempa {
 
-#define SCALEMPA_VARIANT(family, name, factory, grid) \
+#define SCALEMPA_VARIANT(family, name, factory, technique) \
   std::unique_ptr<sc_core::sc_module> factory(const char*, Netlist&);
 #include "top/sim/variant_list.h"
 #undef SCALEMPA_VARIANT
@@ -15,11 +15,11 @@ struct Variant {
   const char* family;
   const char* name;
   ModuleFactory make;
-  bool grid;
+  bool technique;
 };
 
 constexpr Variant kVariants[] = {
-#define SCALEMPA_VARIANT(family, name, factory, grid) {#family, #name, &factory, grid},
+#define SCALEMPA_VARIANT(family, name, factory, technique) {#family, #name, &factory, technique},
 #include "top/sim/variant_list.h"
 #undef SCALEMPA_VARIANT
 };
@@ -52,8 +52,8 @@ ModuleFactory find_variant(const std::string& family, const std::string& name) {
   return variant(family, name).make;
 }
 
-bool variant_uses_grid(const std::string& family, const std::string& name) {
-  return variant(family, name).grid;
+bool variant_has_technique(const std::string& family, const std::string& name) {
+  return variant(family, name).technique;
 }
 
 }  // namespace scalempa
