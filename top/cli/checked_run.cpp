@@ -42,19 +42,17 @@ RunConfig load_checked_config(const std::string& path, const Overrides& override
   blamed(config, [&] {
     const ArchitectureConfig& a = config.architecture;
     (void)find_variant("sampling", a.sampling.variant);
-    (void)find_variant("neighbor_search", a.neighbor_search.variant);
-    (void)find_variant("collision_check", a.collision_check.variant);
-    (void)find_variant("tree_refinement", a.tree_refinement.variant);
+    FeatureConfig& f = config.planner.features;
+    follow_variant(config, "neighbor_search", a.neighbor_search.variant,
+                   "planner.features.grid_neighbor_search", f.grid_neighbor_search);
+    follow_variant(config, "collision_check", a.collision_check.variant,
+                   "planner.features.grid_collision_check", f.grid_collision_check);
+    follow_variant(config, "tree_refinement", a.tree_refinement.variant,
+                   "planner.features.parallel_batches", f.parallel_batches);
+    // The design as the planner will run it (the features above are final).
     (void)evaluate_area(build_design(a, config.planner), a.tech);
     return 0;
   });
-  FeatureConfig& f = config.planner.features;
-  follow_variant(config, "neighbor_search", config.architecture.neighbor_search.variant,
-                 "planner.features.grid_neighbor_search", f.grid_neighbor_search);
-  follow_variant(config, "collision_check", config.architecture.collision_check.variant,
-                 "planner.features.grid_collision_check", f.grid_collision_check);
-  follow_variant(config, "tree_refinement", config.architecture.tree_refinement.variant,
-                 "planner.features.parallel_batches", f.parallel_batches);
   return config;
 }
 
