@@ -29,20 +29,23 @@ int cmd_gen_tasks(int argc, char** argv) {
   const double side = args.number("--workspace", 40);
   if (!(side > 0 && side <= 1e5))
     throw InputError("--workspace " + args.get("--workspace") + ": must be > 0 and at most 1e5");
+  // A whole-number option within [lo, hi]; `what` is the error after the option's name.
+  const auto whole = [&args](const char* option, long long fallback, long long lo, long long hi,
+                             const std::string& what) {
+    const long long v = args.integer(option, fallback);
+    if (v < lo || v > hi) throw InputError(option + what);
+    return v;
+  };
   GeneratorOptions o;
-  o.obstacles = static_cast<int>(args.integer("--obstacles", -1));
-  o.tasks = static_cast<int>(args.integer("--tasks", 50));
-  o.seed = static_cast<std::uint64_t>(args.integer("--seed", 1));
+  o.obstacles = static_cast<int>(
+      whole("--obstacles", -1, 0, 100000, ": required, a whole number from 0 to 100000"));
+  o.tasks = static_cast<int>(
+      whole("--tasks", 50, 1, 100000, " " + args.get("--tasks") + ": must be from 1 to 100000"));
+  o.seed = static_cast<std::uint64_t>(
+      whole("--seed", 1, 0, 9000000000000000LL, " " + args.get("--seed") + ": must be >= 0"));
   o.axis_aligned = args.has("--axis-aligned");
-  o.max_tries = static_cast<int>(args.integer("--max-tries", 10000));
-  if (args.integer("--obstacles", -1) < 0 || args.integer("--obstacles", -1) > 100000)
-    throw InputError("--obstacles: required, a whole number from 0 to 100000");
-  if (args.integer("--tasks", 50) < 1 || args.integer("--tasks", 50) > 100000)
-    throw InputError("--tasks " + args.get("--tasks") + ": must be from 1 to 100000");
-  if (args.integer("--max-tries", 10000) < 1 || args.integer("--max-tries", 10000) > 1e7)
-    throw InputError("--max-tries " + args.get("--max-tries") + ": must be from 1 to 1e7");
-  if (args.integer("--seed", 1) < 0)
-    throw InputError("--seed " + args.get("--seed") + ": must be >= 0");
+  o.max_tries = static_cast<int>(whole("--max-tries", 10000, 1, 10000000,
+                                       " " + args.get("--max-tries") + ": must be from 1 to 1e7"));
   const std::string out = args.required("--out");
 
   const auto t0 = std::chrono::steady_clock::now();
