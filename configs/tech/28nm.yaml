@@ -14,8 +14,8 @@
 # 356.5 KB (node grid 184, obstacle grid 77, tree 88, OBBs 7.5), so the primitives were fitted on
 # configs/{drone,viperx300,rozum,baxter}.yaml (5 tasks each) with the memories cut to the paper's
 # size, 197.75 KB:
-#   --set planner.node_grid.entries=512 --set planner.node_grid.linked_chunks=512
-#   --set planner.obstacle_grid.entries=512 --set planner.obstacle_grid.linked_chunks=128
+#   --set architecture.memories.multires_hash_grid.entries=512 --set architecture.memories.multires_hash_grid.linked_chunks=512
+#   --set architecture.memories.obstacle_hash_grid.entries=512 --set architecture.memories.obstacle_hash_grid.linked_chunks=128
 # Tuned: multiplier area and leakage x0.55, register-bit area and leakage x0.8 (LFSRs follow),
 # FIFO-bit area and leakage x1.5, clock energy of every sequential bit x2.15, SRAM area x1.6 and
 # SRAM leakage x1.4; nothing else. Result: 0.9045 mm^2 (+2.8%), mean power 88.4 mW (-0.8%) over

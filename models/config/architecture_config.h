@@ -48,16 +48,40 @@ struct ObbMemoryConfig : MemoryPortsConfig {
   }
 };
 
+// A hash-grid memory (Sec. IV-B): Grid Memory entries with a local buffer each, and Linked
+// Memory chunks for the IDs that overflow it. The grid planner in software uses the same sizes
+// (RunConfig copies them into planner.node_grid / planner.obstacle_grid), so a full memory ends a
+// task the same way in both.
+struct HashMemoryConfig : MemoryPortsConfig {
+  HashMemoryConfig(int e, int lc, int chunks, int cc)
+      : entries(e), local_capacity(lc), linked_chunks(chunks), chunk_capacity(cc) {}
+  int entries;         // Grid Memory entries (per level in the multi-resolution memory)
+  int local_capacity;  // IDs in an entry's local buffer
+  int linked_chunks;   // Linked Memory chunks (shared by all levels)
+  int chunk_capacity;  // IDs per chunk
+
+  template <class V>
+  void visit(V& v) {
+    MemoryPortsConfig::visit(v);
+    v.integer("entries", entries, between(1, 1 << 24), "Grid Memory entries (per level)");
+    v.integer("local_capacity", local_capacity, between(1, 1024), "IDs in an entry");
+    v.integer("linked_chunks", linked_chunks, between(0, 1 << 24), "Linked Memory chunks");
+    v.integer("chunk_capacity", chunk_capacity, between(1, 1024), "IDs per chunk");
+  }
+};
+
+// One section per memory subsystem: its ports, latency and sizes.
 struct MemoriesConfig {
   TreeMemoryConfig exploration_tree;
-  MemoryPortsConfig node_grid, obstacle_grid;
+  HashMemoryConfig multires_hash_grid{1024, 16, 1024, 16};
+  HashMemoryConfig obstacle_hash_grid{4096, 4, 512, 4};
   ObbMemoryConfig obstacle_obb;
 
   template <class V>
   void visit(V& v) {
     v.section("exploration_tree", exploration_tree);
-    v.section("node_grid", node_grid);
-    v.section("obstacle_grid", obstacle_grid);
+    v.section("multires_hash_grid", multires_hash_grid);
+    v.section("obstacle_hash_grid", obstacle_hash_grid);
     v.section("obstacle_obb", obstacle_obb);
   }
 };
@@ -131,6 +155,18 @@ struct NeighborSearchConfig {
   }
 };
 
+// The Grid Search Engine's variant. Empty: the one that follows the Neighbor Search variant's
+// technique (the multi-resolution engine for grid search, none for brute force); a variant named
+// here must agree with it.
+struct GridEngineConfig {
+  std::string variant;
+
+  template <class V>
+  void visit(V& v) {
+    v.text("variant", variant, {}, "module variant (empty: follows neighbor_search.variant)");
+  }
+};
+
 struct CollisionCheckConfig {
   std::string variant = "grid";
   int units = 2;             // collision-check units sharing the check-point queue
@@ -192,6 +228,7 @@ struct ArchitectureConfig {
   TechTable tech;
   SamplingConfig sampling;
   NeighborSearchConfig neighbor_search;
+  GridEngineConfig grid_engine;
   CollisionCheckConfig collision_check;
   TreeRefinementConfig tree_refinement;
   FifoDepthsConfig fifos;
@@ -207,6 +244,7 @@ struct ArchitectureConfig {
               "parallelism factor N: samples per batch, LFSR lanes, NS lanes, CC units");
     v.section("sampling", sampling);
     v.section("neighbor_search", neighbor_search);
+    v.section("grid_engine", grid_engine);
     v.section("collision_check", collision_check);
     v.section("tree_refinement", tree_refinement);
     v.section("fifos", fifos);

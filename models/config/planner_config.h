@@ -21,6 +21,9 @@ struct NodeGridConfig {
   bool folding = true;            // the coarsest level, when not in use, gives its entries to
                                   // the finest level once that fills beyond fold_load
   double fold_load = 0.75;
+  // The Multi-resolution Hash-grid Memory's sizes. Not keys here: they are the memory's, set in
+  // architecture.memories.multires_hash_grid and copied in when a run config is loaded, so the
+  // software planner and the model size the same memory from one key each.
   int entries = 1024;        // Grid Memory entries per level
   int local_capacity = 16;   // node IDs in an entry's local buffer
   int linked_chunks = 1024;  // Linked Memory chunks, shared by all levels
@@ -38,24 +41,16 @@ struct NodeGridConfig {
     v.flag("folding", folding, "give coarse levels' memory to finer levels");
     v.number("fold_load", fold_load, between(0, 1),
              "finest-level load factor that triggers a fold");
-    v.integer("entries", entries, between(1, 1 << 24), "Grid Memory entries per level");
-    v.integer("local_capacity", local_capacity, between(1, 1024), "IDs in an entry");
-    v.integer("linked_chunks", linked_chunks, between(0, 1 << 24), "Linked Memory chunks");
-    v.integer("chunk_capacity", chunk_capacity, between(1, 1024), "IDs per chunk");
     v.check(finest_cell == 0 || finest_cell >= 1e-6, "finest_cell",
             "a cell side must be 0 (10 x stride) or at least 1e-6");
-    v.check(static_cast<double>(levels) * entries * (local_capacity + 1) +
-                    static_cast<double>(linked_chunks) * (chunk_capacity + 1) <=
-                kMaxGridIds,
-            "entries",
-            "levels x entries x local_capacity + linked_chunks x chunk_capacity is more than 2^26 "
-            "node IDs (a 256 MiB memory on the host)");
   }
 };
 
 // The obstacle hash grid over the 3D workspace (Sec. III-A).
 struct ObstacleGridConfig {
   double cell = 0;  // cell side; 0: robot OBB or mean obstacle size, whichever is larger
+  // The Obstacle Hash-grid Memory's sizes, set in architecture.memories.obstacle_hash_grid (see
+  // NodeGridConfig).
   int entries = 4096;
   int local_capacity = 4;
   int linked_chunks = 512;
@@ -64,18 +59,8 @@ struct ObstacleGridConfig {
   template <class V>
   void visit(V& v) {
     v.number("cell", cell, between(0, 1e6), "cell side (0: robot OBB or obstacle size)");
-    v.integer("entries", entries, between(1, 1 << 24), "Grid Memory entries");
-    v.integer("local_capacity", local_capacity, between(1, 1024), "obstacle IDs in an entry");
-    v.integer("linked_chunks", linked_chunks, between(0, 1 << 24), "Linked Memory chunks");
-    v.integer("chunk_capacity", chunk_capacity, between(1, 1024), "IDs per chunk");
     v.check(cell == 0 || cell >= 1e-6, "cell",
             "a cell side must be 0 (automatic) or at least 1e-6");
-    v.check(static_cast<double>(entries) * (local_capacity + 1) +
-                    static_cast<double>(linked_chunks) * (chunk_capacity + 1) <=
-                kMaxGridIds,
-            "entries",
-            "entries x local_capacity + linked_chunks x chunk_capacity is more than 2^26 obstacle "
-            "IDs (a 256 MiB memory on the host)");
   }
 };
 

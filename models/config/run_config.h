@@ -16,6 +16,18 @@ namespace scalempa {
 
 constexpr int kConfigFormatVersion = 1;
 
+// Copies the hash-grid memories' sizes into the planner's grid configs.
+inline void copy_memory_sizes(const MemoriesConfig& m, PlannerConfig& p) {
+  const auto copy = [](const HashMemoryConfig& from, auto& to) {
+    to.entries = from.entries;
+    to.local_capacity = from.local_capacity;
+    to.linked_chunks = from.linked_chunks;
+    to.chunk_capacity = from.chunk_capacity;
+  };
+  copy(m.multires_hash_grid, p.node_grid);
+  copy(m.obstacle_hash_grid, p.obstacle_grid);
+}
+
 struct RunConfig {
   int format_version = kConfigFormatVersion;
   RobotSpec robot;
@@ -34,6 +46,23 @@ struct RunConfig {
     v.section("planner", planner);
     v.section("architecture", architecture, "arch");
     v.check(!robot.name.empty(), "robot", "a run config must name a robot");
+    // The grid memories' sizes are the architecture's; the software planner plans with them.
+    copy_memory_sizes(architecture.memories, planner);
+    const auto& node = architecture.memories.multires_hash_grid;
+    const auto& obstacle = architecture.memories.obstacle_hash_grid;
+    v.check(
+        static_cast<double>(planner.node_grid.levels) * node.entries * (node.local_capacity + 1) +
+                static_cast<double>(node.linked_chunks) * (node.chunk_capacity + 1) <=
+            kMaxGridIds,
+        "architecture.memories.multires_hash_grid.entries",
+        "planner.node_grid.levels x entries x local_capacity + linked_chunks x chunk_capacity "
+        "is more than 2^26 node IDs (a 256 MiB memory on the host)");
+    v.check(static_cast<double>(obstacle.entries) * (obstacle.local_capacity + 1) +
+                    static_cast<double>(obstacle.linked_chunks) * (obstacle.chunk_capacity + 1) <=
+                kMaxGridIds,
+            "architecture.memories.obstacle_hash_grid.entries",
+            "entries x local_capacity + linked_chunks x chunk_capacity is more than 2^26 obstacle "
+            "IDs (a 256 MiB memory on the host)");
     // One chip for every robot: its datapaths and memory words are built for max_dof joints and
     // its link registers for as many link OBBs.
     const int dof = robot.kind == "drone" ? 3 : static_cast<int>(robot.joints.size());

@@ -1,16 +1,18 @@
 #pragma once
 // Area, energy and power of the accelerator from a technology table (Accelergy style).
 //
-//   build_design     what every module and memory is built of, as arithmetic on the architecture
-//                    and planner configs (lanes, units, multipliers per unit, FIFO depths x widths,
-//                    memory sizes): compound components made of the table's primitives.
+//   Design           what was built: every module and memory of the elaborated design declares
+//                    its own inventory (units, multipliers, registers, FIFOs, SRAM banks), so a
+//                    variant's area follows the variant.
 //   evaluate_area    instances x area per instance, SRAM banks cut into macros of the table.
-//   evaluate_energy  action counts recorded by the timed model x energy per action, plus the
+//   evaluate_energy  the operations of the parts' counted actions x energy per operation, plus the
 //                    clock of every sequential bit each cycle and leakage over the simulated time.
 //
 // No module total comes from a table: a module's figures are the sum of its parts. Plain C++,
-// no SystemC: the timed model hands over its counts in a RunActivity.
+// no SystemC: the timed model hands over its inventories in a Design and its counts in a
+// RunActivity.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,7 @@
 
 #include "models/config/architecture_config.h"
 #include "models/config/planner_config.h"
-#include "models/power/activity.h"
+#include "models/power/action_counter.h"
 #include "models/power/tech_table.h"
 
 namespace scalempa {
@@ -66,12 +68,9 @@ struct Design {
   std::vector<ModuleDesign> modules;
 };
 
-// The module names, in report order. The Exploration Tree Memory is part of Tree Refinement,
-// which owns it (the paper's area and power breakdowns list only these seven).
-const std::vector<std::string>& power_module_names();
-
-// The robot must fit max_dof (RunConfig checks it when loading).
-Design build_design(const ArchitectureConfig& arch, const PlannerConfig& planner);
+// Adds a part's inventory to the design; parts reported under the same module name (the grid
+// search engine under neighbor_search, the tree memory under tree_refinement) are merged.
+void add_to_design(Design& design, ModuleDesign part);
 
 // ---- Area ----
 
@@ -138,20 +137,11 @@ struct FifoActivity {
 };
 
 struct RunActivity {
-  ActivityCounts actions;
+  std::map<std::string, OperationCounts> operations;  // of the counted actions, per module
   std::vector<BankActivity> banks;
   std::vector<FifoActivity> fifos;
   std::int64_t cycles = 0;  // simulated cycles (clocked time)
   double clock_mhz = 0;
-  int robot_dof = 0;  // the actions do the robot's D-dimensional work
-  int node_grid_levels = 1;
-};
-
-// What the actions of one module did, in primitive operations.
-struct OperationCounts {
-  double multiplies = 0, additions = 0, comparisons = 0;
-  double register_bits_written = 0, buffer_bits_written = 0, buffer_bits_read = 0, lfsr_steps = 0;
-  double sram_reads = 0, sram_writes = 0, fifo_pushes = 0, fifo_pops = 0;
 };
 
 struct ModuleEnergy {

@@ -21,7 +21,7 @@ class InputError : public std::runtime_error {
 namespace scalempa {
 
 // Bad input found by code that knows the key but not where it was set (the power model, the
-// grids, the task generator): `key` is the config path ("planner.node_grid.entries"). Whoever
+// grids, the task generator): `key` is the config path ("architecture.memories.multires_hash_grid.entries"). Whoever
 // holds the config's KeyOrigins turns it into a full InputError (`KeyOrigins::error`).
 class KeyError : public InputError {
  public:

@@ -1,9 +1,9 @@
 // Collision check with no obstacle grid (T3 off, the ablation baseline): every obstacle is a
-// SAT candidate for every link OBB.
+// SAT candidate for every link OBB. It links no Obstacle Hash-grid Memory, so the design built
+// with it has none.
 #include <numeric>
 
 #include "modules/collision_check/collision_check_module.h"
-#include "modules/common/module_factory.h"
 
 namespace scalempa {
 namespace {
@@ -14,7 +14,7 @@ class BruteCollisionCheck : public CollisionCheckModule {
 
  protected:
   void gather(Point& p, int) override {
-    std::vector<int> all(net_.task->task.obstacles.size());
+    std::vector<int> all(task().task.obstacles.size());
     std::iota(all.begin(), all.end(), 0);
     p.candidates.assign(p.links.size(), all);
   }
@@ -22,8 +22,8 @@ class BruteCollisionCheck : public CollisionCheckModule {
 
 }  // namespace
 
-std::unique_ptr<sc_core::sc_module> make_brute_collision_check(const char* name, Netlist& net) {
-  return std::make_unique<BruteCollisionCheck>(name, net);
+std::unique_ptr<CollisionCheckIf> make_brute_collision_check(const char* name, BuildContext& ctx) {
+  return std::make_unique<BruteCollisionCheck>(name, ctx);
 }
 
 }  // namespace scalempa

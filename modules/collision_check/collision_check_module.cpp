@@ -2,24 +2,39 @@
 #include "modules/collision_check/collision_check_module.h"
 
 #include "models/geometry/sat.h"
+#include "models/grid/hash_grid.h"
 #include "models/planning/collision_checker.h"
+#include "models/power/datapath_widths.h"
 
 namespace scalempa {
 
-CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, Netlist& net)
-    : sc_core::sc_module(name), obb_memory("obb_memory"), net_(net) {
-  obb_memory.socket.bind(net.obstacle_obb_memory->socket);
-  const FifoDepthsConfig& f = net.arch.fifos;
-  points_ = net.own_fifo<Point>("cc_check_points", f.cc_check_points);
-  for (int u = 0; u < net.arch.collision_check.units; ++u) {
+CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildContext& ctx)
+    : CollisionCheckIf(name, ctx) {
+  const FifoDepthsConfig& f = ctx.arch.fifos;
+  points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points);
+  for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     const std::string p = "cc_unit" + std::to_string(u);
-    units_.push_back({net.own_fifo<Point>((p + "_gather").c_str(), f.cc_gather),
-                      net.own_fifo<Point>((p + "_load").c_str(), f.cc_load),
-                      net.own_fifo<Point>((p + "_sat").c_str(), f.cc_sat),
-                      net.unit(p + ".kinematics", "cc_kinematics"), net.unit(p + ".sat", "sat"),
-                      p});
+    units_.push_back(
+        {ctx.fifo<Point>(p + "_gather", f.cc_gather), ctx.fifo<Point>(p + "_load", f.cc_load),
+         ctx.fifo<Point>(p + "_sat", f.cc_sat), ctx.unit(p + ".kinematics", "cc_kinematics"),
+         ctx.unit(p + ".sat", "sat"), p});
   }
-  for (int u = 0; u < net.arch.collision_check.units; ++u) {
+  // A check point: the robot's forward kinematics (adders in the 3/4 ratio of a 3x4 transform
+  // product); a link box written to the link registers; a full SAT test (all 15 axes, the
+  // obstacle OBB into the SAT registers).
+  const SatOpCount sat = sat_full_op_count();
+  OperationCounts point, link, test;
+  point.multiplies = kinematics_multiplies(ctx.robot);
+  point.additions = 0.75 * kinematics_multiplies(ctx.robot);
+  link.register_bits_written = kObbBits;
+  test.multiplies = sat.multiplies;
+  test.additions = sat.additions;
+  test.comparisons = sat.comparisons;
+  test.register_bits_written = kObbBits;
+  check_point_ = actions_.declare("check_points", point);
+  link_box_ = actions_.declare("link_boxes", link);
+  sat_test_ = actions_.declare("sat_tests", test);
+  for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     sc_core::sc_spawn([this, u] { kinematics_stage(u); },
                       sc_core::sc_gen_unique_name("kinematics"));
     sc_core::sc_spawn([this, u] { gather_stage(u); }, sc_core::sc_gen_unique_name("gather"));
@@ -34,13 +49,57 @@ int CollisionCheckModule::kinematics_multiplies(const Robot& robot) {
   return robot.is_drone() ? 0 : 36 * robot.dof() + 12 * robot.link_count();
 }
 
+ModuleDesign CollisionCheckModule::inventory() const {
+  const int D = ctx_.arch.max_dof;
+  const auto& cc = ctx_.arch.collision_check;
+  const auto& f = ctx_.arch.fifos;
+  const std::int64_t U = cc.units;
+  const std::int64_t S = cc.sat_units;
+  const SatOpCount sat = sat_full_op_count();
+  const auto ceil_div = [](std::int64_t a, std::int64_t b) { return (a + b - 1) / b; };
+  ModuleDesign m{"collision_check", "kinematics, SAT units", {}, {}, {}};
+  // A SAT unit: sat_multipliers multipliers and the adders and comparators of the test in the
+  // same proportion (models/geometry/sat.h: 117 multiplies, 96 additions, 15 comparisons).
+  const std::int64_t sat_adders =
+      ceil_div(static_cast<std::int64_t>(cc.sat_multipliers) * sat.additions, sat.multiplies);
+  const std::int64_t sat_cmps =
+      ceil_div(static_cast<std::int64_t>(cc.sat_multipliers) * sat.comparisons, sat.multiplies);
+  m.parts.push_back({"SAT multipliers", Primitive::kMultiplier, U * S * cc.sat_multipliers});
+  m.parts.push_back({"SAT adders", Primitive::kAdder, U * S * sat_adders});
+  m.parts.push_back({"SAT comparators", Primitive::kComparator, U * S * sat_cmps});
+  // SAT registers: the two OBBs and, per pipeline stage, the test's temporaries.
+  m.parts.push_back({"SAT registers", Primitive::kRegisterBit,
+                     U * S * (2 * kObbBits + cc.sat_pipeline * kSatTemporaries * kWord)});
+  // Forward kinematics: fk_multipliers multipliers, adders in the 3/4 ratio of a 3x4 transform
+  // product (36 multiplies, 27 additions); the link OBBs it produces (at most D).
+  m.parts.push_back({"kinematics multipliers", Primitive::kMultiplier, U * cc.fk_multipliers});
+  m.parts.push_back(
+      {"kinematics adders", Primitive::kAdder, U * ceil_div(3 * cc.fk_multipliers, 4)});
+  m.parts.push_back({"link OBB registers", Primitive::kRegisterBit, U * D * kObbBits});
+  // Motion table: one entry per motion in flight (remaining points, collided, origin, tag).
+  m.parts.push_back(
+      {"motion table", Primitive::kRegisterBit,
+       static_cast<std::int64_t>(f.extensions + f.cc_requests + f.cc_check_points) * 48});
+  const int point_bits = kWord + D * kWord;  // motion ID and configuration
+  m.fifos.push_back({"cc_check_points", f.cc_check_points, point_bits});
+  for (int u = 0; u < cc.units; ++u) {
+    const std::string unit = "cc_unit" + std::to_string(u);
+    m.fifos.push_back({unit + "_gather", f.cc_gather, point_bits + kWord});
+    // Candidate IDs of one obstacle-grid entry.
+    m.fifos.push_back(
+        {unit + "_load", f.cc_load,
+         point_bits + ctx_.arch.memories.obstacle_hash_grid.local_capacity * kIdBits});
+    m.fifos.push_back({unit + "_sat", f.cc_sat, point_bits + kObbBits});
+  }
+  return m;
+}
+
 void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Config& to) {
-  SimTask& t = *net_.task;
-  ++t.stats.motions_checked;
+  ++task().stats.motions_checked;
   // The same points as CollisionChecker::motion_free, computed the same way.
-  const int q = CollisionChecker::check_points(from, to, net_.planner.resolution());
+  const int q = CollisionChecker::check_points(from, to, ctx_.planner.resolution());
   const double margin =
-      CollisionChecker::motion_margin(net_.robot, from, to, q, net_.planner.swept_margin);
+      CollisionChecker::motion_margin(ctx_.robot, from, to, q, ctx_.planner.swept_margin);
   motions_[motion_id].remaining = q - 1;
   for (int k = 1; k < q; ++k) {
     const double s = static_cast<double>(k) / (q - 1);
@@ -54,43 +113,41 @@ void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Con
 
 void CollisionCheckModule::extension_dispatcher() {
   for (;;) {
-    const int c = net_.extensions->read();
-    SimTask& t = *net_.task;
-    const Candidate& cand = t.batch[static_cast<std::size_t>(c)];
+    Candidate c = extensions->read();
     const int id = next_motion_++;
-    motions_[id] = Motion{false, c, 0, 0, false};
-    dispatch(id, t.kernel.tree().q(cand.nearest), cand.x_new);
+    const Config from = task().kernel.tree().q(c.nearest);
+    const Config to = c.x_new;
+    motions_[id] = Motion{false, std::move(c), 0, 0, false};
+    dispatch(id, from, to);
   }
 }
 
 void CollisionCheckModule::request_dispatcher() {
   for (;;) {
-    const MotionRequest r = net_.cc_requests->read();
+    const MotionRequest r = requests->read();
     const int id = next_motion_++;
-    motions_[id] = Motion{true, 0, r.tag, 0, false};
+    motions_[id] = Motion{true, Candidate{}, r.tag, 0, false};
     dispatch(id, r.from, r.to);
   }
 }
 
 void CollisionCheckModule::kinematics_stage(int unit) {
   Unit& U = units_[static_cast<std::size_t>(unit)];
-  const auto& cc = net_.arch.collision_check;
+  const auto& cc = ctx_.arch.collision_check;
   const int cycles =
-      1 + (kinematics_multiplies(net_.robot) + cc.fk_multipliers - 1) / cc.fk_multipliers;
+      1 + (kinematics_multiplies(ctx_.robot) + cc.fk_multipliers - 1) / cc.fk_multipliers;
   for (;;) {
     Point p = points_->read();
-    p.start = net_.clock.now();
+    p.start = ctx_.clock.now();
     if (motions_[p.motion].collided) {  // already decided: drop the point
       point_done(p, true);
       continue;
     }
-    net_.robot.link_obbs(p.q, p.links);
-    auto& act = net_.activity.collision_check;
-    ++act.check_points;
-    act.fk_multiplies += kinematics_multiplies(net_.robot);
-    act.link_boxes += static_cast<std::int64_t>(p.links.size());
+    ctx_.robot.link_obbs(p.q, p.links);
+    actions_.count(check_point_);
+    actions_.count(link_box_, static_cast<std::int64_t>(p.links.size()));
     for (Obb& link : p.links) link.half_extents.array() += p.margin;
-    U.kinematics->work(net_.clock, cycles);
+    U.kinematics->work(ctx_.clock, cycles);
     U.to_gather->write(std::move(p));
   }
 }
@@ -99,10 +156,10 @@ void CollisionCheckModule::gather_stage(int unit) {
   Unit& U = units_[static_cast<std::size_t>(unit)];
   for (;;) {
     Point p = U.to_gather->read();
-    const std::int64_t t0 = net_.clock.now();
+    const std::int64_t t0 = ctx_.clock.now();
     gather(p, unit);
-    net_.trace.record("collision_check", U.name + ".gather", "obstacle gather", t0,
-                      net_.clock.now());
+    ctx_.trace.record("collision_check", U.name + ".gather", "obstacle gather", t0,
+                      ctx_.clock.now());
     U.to_load->write(std::move(p));
   }
 }
@@ -113,24 +170,24 @@ void CollisionCheckModule::load_stage(int unit) {
     Point p = U.to_load->read();
     int n = 0;
     for (const auto& c : p.candidates) n += static_cast<int>(c.size());
-    const std::int64_t t0 = net_.clock.now();
-    obb_memory.access(net_.clock, 0, n, false, false);
-    net_.trace.record("collision_check", U.name + ".load", "OBB load", t0, net_.clock.now());
+    const std::int64_t t0 = ctx_.clock.now();
+    obb_memory.access(ctx_.clock, 0, n, false, false);
+    ctx_.trace.record("collision_check", U.name + ".load", "OBB load", t0, ctx_.clock.now());
     U.to_sat->write(std::move(p));
   }
 }
 
 void CollisionCheckModule::sat_stage(int unit) {
   Unit& U = units_[static_cast<std::size_t>(unit)];
-  const auto& cc = net_.arch.collision_check;
+  const auto& cc = ctx_.arch.collision_check;
   const int per_test =
       (sat_full_op_count().multiplies + cc.sat_multipliers - 1) / cc.sat_multipliers;
   for (;;) {
     Point p = U.to_sat->read();
-    SimTask& t = *net_.task;
-    const std::int64_t t0 = net_.clock.now();
+    TaskContext& t = task();
+    const std::int64_t t0 = ctx_.clock.now();
     ++t.stats.check_points;
-    const auto& obstacles = t.task.obstacles;
+    const auto& obstacles = obb_memory.contents<const std::vector<Obb>>();
     bool collided = false;
     std::int64_t rounds = 0;
     // Links in order, each link's candidates on the SAT units a round at a time: a round's
@@ -144,15 +201,15 @@ void CollisionCheckModule::sat_stage(int unit) {
         for (std::size_t k = i; k < cand.size() && k < i + static_cast<std::size_t>(cc.sat_units);
              ++k) {
           ++t.stats.sat_tests;
-          ++net_.activity.collision_check.sat_tests;
+          actions_.count(sat_test_);
           if (obb_overlap(p.links[l], obstacles[static_cast<std::size_t>(cand[k])]))
             collided = true;
         }
       }
     }
-    U.sat->work(net_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
-    net_.trace.record("collision_check", U.name + ".sat",
-                      collided ? "SAT (collision)" : "SAT (free)", t0, net_.clock.now());
+    U.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
+    ctx_.trace.record("collision_check", U.name + ".sat",
+                      collided ? "SAT (collision)" : "SAT (free)", t0, ctx_.clock.now());
     point_done(p, collided);
   }
 }
@@ -161,15 +218,15 @@ void CollisionCheckModule::point_done(const Point& point, bool collided) {
   Motion& m = motions_[point.motion];
   m.collided |= collided;
   if (--m.remaining > 0) return;
-  const Motion done = m;
+  Motion done = std::move(m);
   motions_.erase(point.motion);
   if (done.from_refinement) {
-    net_.cc_responses->write({done.tag, !done.collided});
+    responses->write({done.tag, !done.collided});
   } else if (done.collided) {
-    net_.task->batch[static_cast<std::size_t>(done.candidate)].alive = false;
-    net_.refinement->write({RefineMessage::kDropped, done.candidate});
+    done.candidate.alive = false;
+    refinement->write({RefineMessage::kDropped, std::move(done.candidate)});
   } else {
-    net_.search_jobs->write({SearchJob::kNeighborhood, done.candidate});
+    search_jobs->write({SearchJob::kNeighborhood, std::move(done.candidate)});
   }
 }
 

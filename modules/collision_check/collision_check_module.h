@@ -14,24 +14,16 @@
 #include <string>
 #include <vector>
 
-#include <systemc>
-
-#include "modules/common/netlist.h"
+#include "modules/collision_check/collision_check_if.h"
 
 namespace scalempa {
 
-class CollisionCheckModule : public sc_core::sc_module {
+class CollisionCheckModule : public CollisionCheckIf {
  public:
-  CollisionCheckModule(sc_core::sc_module_name name, Netlist& net);
+  CollisionCheckModule(sc_core::sc_module_name name, BuildContext& ctx);
 
-  MemoryLink obb_memory;
-
-  // A new task: variants build their per-task structures (the obstacle grid).
-  virtual void start_task(SimTask& task) { (void)task; }
-  // False if the task cannot be checked (the obstacle grid did not fit its memory).
-  virtual bool ready() const { return true; }
-  // Memory figures of the task just finished, for its statistics.
-  virtual void finish(PlanStats& stats) const { (void)stats; }
+  // The units, SAT units, kinematics, motion table and stage buffers; a variant adds its own.
+  ModuleDesign inventory() const override;
   // Multiplies of the robot's forward kinematics for one configuration (our estimate: a 3x4
   // transform product per joint, 36, plus 12 per link box; a drone needs none).
   static int kinematics_multiplies(const Robot& robot);
@@ -48,12 +40,10 @@ class CollisionCheckModule : public sc_core::sc_module {
   // Fills point.candidates; waits for its own lookups and merging.
   virtual void gather(Point& point, int unit) = 0;
 
-  Netlist& net_;
-
  private:
   struct Motion {
     bool from_refinement = false;
-    int candidate = 0;
+    Candidate candidate;  // an extension's sample
     int tag = 0;
     int remaining = 0;
     bool collided = false;
@@ -79,6 +69,7 @@ class CollisionCheckModule : public sc_core::sc_module {
   std::vector<Unit> units_;
   std::map<int, Motion> motions_;
   int next_motion_ = 0;
+  ActionCounter::Id check_point_, link_box_, sat_test_;
 };
 
 }  // namespace scalempa

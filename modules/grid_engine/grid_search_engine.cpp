@@ -1,24 +1,55 @@
 #include "modules/grid_engine/grid_search_engine.h"
 
+#include "models/grid/hash_grid.h"
+#include "models/power/datapath_widths.h"
+
 namespace scalempa {
 
-// Only the grid Neighbor Search variant searches through the engine (net.grid_search). With
-// another (brute force, T2 off) the tree is not kept in the node hash grid: inserts and level
-// selection take no time, and a full grid memory must not end the task (the software planner's
-// brute-force index has no such limit).
-
-GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, Netlist& net)
-    : sc_core::sc_module(name), memory("memory"), net_(net) {
-  memory.socket.bind(net.node_grid_memory->socket);
+GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& ctx)
+    : GridEngineIf(name, ctx), memory("memory", "multires_hash_grid_memory") {
+  uses(memory);
+  const double D = ctx.robot.dof();
+  const double levels = ctx.planner.features.multi_resolution ? ctx.planner.node_grid.levels : 1;
+  // A cell address: quantise (D subtractions, D multiplies), clamp (2D comparisons), hash (D
+  // multiplies, D - 1 additions). An insert updates the AABB (2D comparisons) and the node
+  // counter of every level. A level's density: a product over the dimensions and a comparison.
+  OperationCounts address, insert, select;
+  address.multiplies = 2 * D;
+  address.additions = 2 * D - 1;
+  address.comparisons = 2 * D;
+  insert.comparisons = 2 * D;
+  insert.additions = levels;
+  insert.register_bits_written = 32.0 * levels;
+  select.multiplies = D;
+  select.comparisons = 1;
+  cell_address_ = actions_.declare("cell_addresses", address);
+  node_insert_ = actions_.declare("node_inserts", insert);
+  level_select_ = actions_.declare("level_selects", select);
 }
 
-void GridSearchEngine::start_task(SimTask& task) {
-  task_ = &task;
-  index_ = std::make_unique<GridIndex>(task.kernel.tree(), net_.robot, net_.planner);
+ModuleDesign GridSearchEngine::inventory() const {
+  const int D = ctx_.arch.max_dof;
+  const std::int64_t L = ctx_.arch.neighbor_search.lanes;
+  const int levels = ctx_.planner.features.multi_resolution ? ctx_.planner.node_grid.levels : 1;
+  ModuleDesign m{"neighbor_search", "Multi-resolution Grid Search Engine", {}, {}, {}};
+  // A cell-address unit per lane (quantise: D subtractors and D multipliers; clamp to the
+  // explored AABB: 2D comparators; hash sum x_i p_i: D multipliers, D - 1 adders). Ours.
+  m.parts.push_back({"cell-address multipliers", Primitive::kMultiplier, L * 2 * D});
+  m.parts.push_back({"cell-address adders", Primitive::kAdder, L * (2 * D - 1)});
+  m.parts.push_back({"cell-address clamp comparators", Primitive::kComparator, L * 2 * D});
+  // The explored region's AABB (2D words) with 2D comparators, one node counter per level, the
+  // per-level density (an iterative product: 1 multiplier, 1 comparator).
+  m.parts.push_back({"AABB tracker registers", Primitive::kRegisterBit, 2 * D * kWord});
+  m.parts.push_back({"AABB tracker comparators", Primitive::kComparator, 2 * D});
+  m.parts.push_back({"node counters", Primitive::kRegisterBit, levels * 32});
+  m.parts.push_back({"node counter adders", Primitive::kAdder, levels});
+  m.parts.push_back({"level-select multiplier", Primitive::kMultiplier, 1});
+  m.parts.push_back({"level-select comparator", Primitive::kComparator, 1});
+  return m;
 }
 
 void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, bool write) {
-  net_.activity.neighbor_search.cell_addresses += static_cast<std::int64_t>(accesses.size());
+  actions_.count(cell_address_, static_cast<std::int64_t>(accesses.size()));
   // One wait for the cell addresses and one chain per bank: the lookups are sequential anyway,
   // and at one-cycle memory latency this is the same time as access by access.
   int probes = 0, hops = 0;
@@ -26,53 +57,57 @@ void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, b
     probes += a.cost.probes;
     hops += a.cost.hops;
   }
-  net_.clock.wait(static_cast<std::int64_t>(accesses.size()) *
-                  net_.arch.neighbor_search.address_latency);
-  memory.access(net_.clock, kGridBank, probes, true, false);
+  ctx_.clock.wait(static_cast<std::int64_t>(accesses.size()) *
+                  ctx_.arch.neighbor_search.address_latency);
+  memory.access(ctx_.clock, kGridBank, probes, true, false);
   // An insert writes each entry it found (tag, count, local buffer).
-  if (write) memory.access(net_.clock, kGridBank, static_cast<int>(accesses.size()), true, true);
-  memory.access(net_.clock, kLinkedBank, hops, true, write);
+  if (write) memory.access(ctx_.clock, kGridBank, static_cast<int>(accesses.size()), true, true);
+  memory.access(ctx_.clock, kLinkedBank, hops, true, write);
 }
 
 void GridSearchEngine::begin_batch() {
-  if (!net_.grid_search) return;
-  const std::int64_t before = task_->stats.folds;
-  index_->begin_batch(task_->stats);
+  TaskContext& t = task();
+  const std::int64_t before = t.stats.folds;
+  index().begin_batch(t.stats);
   // Density per level: a product over the dimensions and a compare, per level.
-  net_.clock.wait(index_->grid().levels());
-  net_.activity.neighbor_search.level_selects += index_->grid().levels();
-  if (task_->stats.folds > before) {
+  const int levels = index().grid().levels();
+  ctx_.clock.wait(levels);
+  actions_.count(level_select_, levels);
+  if (t.stats.folds > before) {
     // Folding re-inserts every stored ID of the finest level into its enlarged table.
-    const int n = task_->kernel.tree().size();
-    memory.access(net_.clock, kGridBank, 2 * n, false, true);
+    const int n = t.kernel.tree().size();
+    memory.access(ctx_.clock, kGridBank, 2 * n, false, true);
   }
 }
 
 int GridSearchEngine::nearest(const Config& q, int* candidates) {
-  const int id = index_->nearest(q, task_->stats);
-  *candidates = static_cast<int>(index_->last_lookup().candidates.size());
+  const int id = index().nearest(q, task().stats);
+  *candidates = static_cast<int>(index().last_lookup().candidates.size());
   // Copied: another lane's lookup may overwrite the index's record while this one waits.
-  const std::vector<CellAccess> accesses = index_->last_lookup().accesses;
+  const std::vector<CellAccess> accesses = index().last_lookup().accesses;
   timed_accesses(accesses, false);
   return id;
 }
 
 std::vector<int> GridSearchEngine::neighborhood(const Config& q, double r, int* candidates) {
   std::vector<int> out;
-  index_->near(q, r, out, task_->stats);
-  *candidates = static_cast<int>(index_->last_lookup().candidates.size());
-  const std::vector<CellAccess> accesses = index_->last_lookup().accesses;
+  index().near(q, r, out, task().stats);
+  *candidates = static_cast<int>(index().last_lookup().candidates.size());
+  const std::vector<CellAccess> accesses = index().last_lookup().accesses;
   timed_accesses(accesses, false);
   return out;
 }
 
 bool GridSearchEngine::insert(int id) {
-  if (!net_.grid_search) return true;
-  const bool ok = index_->insert(id, task_->stats);
-  ++net_.activity.neighbor_search.node_inserts;
-  const std::vector<CellAccess> accesses = index_->last_insert();
+  const bool ok = index().insert(id, task().stats);
+  actions_.count(node_insert_);
+  const std::vector<CellAccess> accesses = index().last_insert();
   timed_accesses(accesses, true);
   return ok;
+}
+
+std::unique_ptr<GridEngineIf> make_multires_grid_engine(const char* name, BuildContext& ctx) {
+  return std::make_unique<GridSearchEngine>(name, ctx);
 }
 
 }  // namespace scalempa

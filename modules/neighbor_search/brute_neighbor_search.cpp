@@ -1,7 +1,6 @@
 // Neighbor Search with no index (T2 off, the ablation baseline): every query compares every
 // node of the tree, read from the Exploration Tree Memory.
 #include "models/planning/index/brute_force_index.h"
-#include "modules/common/module_factory.h"
 #include "modules/neighbor_search/neighbor_search_module.h"
 
 namespace scalempa {
@@ -13,8 +12,8 @@ class BruteNeighborSearch : public NeighborSearchModule {
 
  protected:
   Found find(const SearchJob& job) override {
-    SimTask& t = *net_.task;
-    const Candidate& c = t.batch[static_cast<std::size_t>(job.candidate)];
+    TaskContext& t = task();
+    const Candidate& c = job.candidate;
     BruteForceIndex index(t.kernel.tree());
     Found f;
     f.candidates = t.kernel.tree().size();
@@ -29,8 +28,8 @@ class BruteNeighborSearch : public NeighborSearchModule {
 
 }  // namespace
 
-std::unique_ptr<sc_core::sc_module> make_brute_neighbor_search(const char* name, Netlist& net) {
-  return std::make_unique<BruteNeighborSearch>(name, net);
+std::unique_ptr<NeighborSearchIf> make_brute_neighbor_search(const char* name, BuildContext& ctx) {
+  return std::make_unique<BruteNeighborSearch>(name, ctx);
 }
 
 }  // namespace scalempa

@@ -5,23 +5,19 @@
 //   collect   read the candidates' configurations from the Exploration Tree Memory
 //   distance  one distance per candidate on the lane's multipliers
 //   finish    nearest: steer x_new; neighbourhood: hand the list to Tree Refinement
-// Nearest-neighbour jobs come from Sampling; neighbourhood jobs from Collision Check once an
-// extension is free (neighbourhood retrieval reuses the same datapath). Steered x_new wait in
-// the deduplication stage until the whole batch is in.
+// Steered x_new wait in the deduplication stage until the whole batch is in.
 #include <string>
 #include <vector>
 
-#include <systemc>
-
-#include "modules/common/netlist.h"
+#include "modules/neighbor_search/neighbor_search_if.h"
 
 namespace scalempa {
 
-class NeighborSearchModule : public sc_core::sc_module {
+class NeighborSearchModule : public NeighborSearchIf {
  public:
-  NeighborSearchModule(sc_core::sc_module_name name, Netlist& net);
+  NeighborSearchModule(sc_core::sc_module_name name, BuildContext& ctx);
 
-  MemoryLink tree_memory;
+  ModuleDesign inventory() const override;
 
  protected:
   struct Found {
@@ -31,8 +27,6 @@ class NeighborSearchModule : public sc_core::sc_module {
   };
   // The functional search for one job, plus any lookup time of its own (grid-memory accesses).
   virtual Found find(const SearchJob& job) = 0;
-
-  Netlist& net_;
 
  private:
   struct Item {
@@ -55,8 +49,9 @@ class NeighborSearchModule : public sc_core::sc_module {
     std::string name;
   };
   std::vector<Lane> lanes_;
-  BoundedFifo<int>* steered_;
+  BoundedFifo<SearchJob>* steered_;
   UnitActivity* dedup_unit_;
+  ActionCounter::Id distance_, steer_, dedup_pair_;
 };
 
 }  // namespace scalempa

@@ -4,41 +4,61 @@
 
 namespace scalempa {
 
-SamplingModule::SamplingModule(sc_core::sc_module_name name, Netlist& net)
-    : sc_core::sc_module(name), net_(net), unit_(net.unit("sampling", "sampling")) {
+SamplingModule::SamplingModule(sc_core::sc_module_name name, BuildContext& ctx)
+    : SamplingIf(name, ctx), unit_(ctx.unit("sampling", "sampling")) {
+  const double D = ctx.robot.dof();
+  OperationCounts sample, pair;
+  sample.lfsr_steps = D;  // one LFSR step per dimension
+  pair.additions = D;     // |a_i - b_i| per dimension
+  pair.comparisons = D;   // against the filter distance
+  sample_ = actions_.declare("samples", sample);
+  filter_pair_ = actions_.declare("filter_pairs", pair);
   SC_THREAD(run);
+}
+
+ModuleDesign SamplingModule::inventory() const {
+  // lfsr_lanes lanes of D LFSRs (one sample per lane per cycle) and the sample filter, which
+  // compares one dimension of one pair per subtractor/comparator per cycle.
+  const auto& s = ctx_.arch.sampling;
+  ModuleDesign m{"sampling", "lanes x D 16-bit LFSRs, sample filter", {}, {}, {}};
+  m.parts = {{"LFSRs (lanes x D)", Primitive::kLfsr,
+              static_cast<std::int64_t>(s.lfsr_lanes) * ctx_.arch.max_dof},
+             {"filter subtractors", Primitive::kAdder, s.filter_comparators},
+             {"filter comparators", Primitive::kComparator, s.filter_comparators}};
+  return m;
 }
 
 void SamplingModule::run() {
   for (;;) {
-    net_.go->read();
-    SimTask& t = *net_.task;
-    const std::int64_t start = net_.clock.now();
-    t.batch = t.kernel.draw_batch(&t.drawn);
+    go->read();
+    TaskContext& t = task();
+    const std::int64_t start = ctx_.clock.now();
+    int drawn = 0;
+    std::vector<Candidate> batch = t.kernel.draw_batch(&drawn);
     // One cycle per sample on each LFSR lane, then the filter: each pair needs a cell compare and
     // a D-dimensional distance, filter_comparators of them per cycle.
-    const std::int64_t n = t.drawn;
-    const std::int64_t lanes = net_.arch.sampling.lfsr_lanes;
+    const std::int64_t n = drawn;
+    const std::int64_t lanes = ctx_.arch.sampling.lfsr_lanes;
     const std::int64_t pairs = n * (n - 1) / 2;
-    const int width = net_.arch.sampling.filter_comparators;
-    net_.activity.sampling.samples += n;
-    net_.activity.sampling.filter_pairs += pairs;
-    unit_->work(net_.clock, std::max<std::int64_t>(1, (n + lanes - 1) / lanes) +
-                                (pairs * net_.robot.dof() + width - 1) / width);
-    net_.trace.record("sampling", "lfsr+filter", "batch", start, net_.clock.now());
-    net_.refinement->write({RefineMessage::kBatch, static_cast<int>(t.batch.size())});
-    for (const Candidate& c : t.batch) net_.search_jobs->write({SearchJob::kNearest, c.index});
+    const int width = ctx_.arch.sampling.filter_comparators;
+    actions_.count(sample_, n);
+    actions_.count(filter_pair_, pairs);
+    unit_->work(ctx_.clock, std::max<std::int64_t>(1, (n + lanes - 1) / lanes) +
+                                (pairs * ctx_.robot.dof() + width - 1) / width);
+    ctx_.trace.record("sampling", "lfsr+filter", "batch", start, ctx_.clock.now());
+    RefineMessage header;
+    header.kind = RefineMessage::kBatch;
+    header.count = static_cast<int>(batch.size());
+    header.drawn = drawn;
+    batch_header->write(header);
+    for (Candidate& c : batch) {
+      search_jobs->write({SearchJob::kNearest, std::move(c), static_cast<int>(batch.size())});
+    }
   }
 }
 
-}  // namespace scalempa
-
-#include "modules/common/module_factory.h"
-
-namespace scalempa {
-
-std::unique_ptr<sc_core::sc_module> make_lfsr_sampling(const char* name, Netlist& net) {
-  return std::make_unique<SamplingModule>(name, net);
+std::unique_ptr<SamplingIf> make_lfsr_sampling(const char* name, BuildContext& ctx) {
+  return std::make_unique<SamplingModule>(name, ctx);
 }
 
 }  // namespace scalempa

@@ -10,40 +10,36 @@
 #include <map>
 #include <vector>
 
-#include <systemc>
-
-#include "modules/common/netlist.h"
+#include "modules/tree_refinement/tree_refinement_if.h"
 
 namespace scalempa {
 
-class CollisionCheckModule;
-
-class TreeRefinementModule : public sc_core::sc_module {
+class TreeRefinementModule : public TreeRefinementIf {
  public:
   // `max_in_flight`: collision checks outstanding at once (0: as many as cc_responses holds).
-  TreeRefinementModule(sc_core::sc_module_name name, Netlist& net, int max_in_flight = 0);
+  TreeRefinementModule(sc_core::sc_module_name name, BuildContext& ctx, int max_in_flight = 0);
 
-  MemoryLink tree_memory;
-  sc_core::sc_event task_start;  // notified by the top level once net.task is set
-  sc_core::sc_event task_done;
+  ModuleDesign inventory() const override;
+  void start_task(TaskContext& task) override;
+  const sc_core::sc_event& task_done() const override { return task_done_; }
 
  private:
   void input_thread();
   void control_thread();
   RefineMessage next_message();
   void refine(Candidate& c);
-  void commit();
+  void commit(std::vector<Candidate>& batch);
   // Collision checks through Collision Check; results in the order of `motions`.
   std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions);
 
-  Netlist& net_;
   std::deque<RefineMessage> buffer_;
-  sc_core::sc_event buffered_;
+  sc_core::sc_event buffered_, task_start_, task_done_;
   std::map<int, bool> responses_;
   int next_tag_ = 0;
   int max_in_flight_;
   UnitActivity* unit_;
   UnitActivity* commit_unit_;
+  ActionCounter::Id cost_add_, cost_compare_, cost_update_;
 };
 
 }  // namespace scalempa

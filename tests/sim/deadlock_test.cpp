@@ -112,12 +112,13 @@ TEST_F(SimTest, RealDesignFinishesWithoutDeadlock) {
   // has a blocked writer (idle stages wait on empty FIFOs, which is no deadlock).
   fresh_context();
   TraceRecorder trace(false, TraceWindow{});
-  Accelerator top("scalempa", config, workload, trace);
+  Accelerator top("scalempa", config, workload, trace, builtin_variants());
   sc_core::sc_start();
   EXPECT_TRUE(top.finished());
   const SimRunResult r = top.collect();
   EXPECT_EQ(r.tasks.size(), workload.tasks.tasks.size());
-  for (const FifoProbe* f : top.net.fifos) EXPECT_EQ(f->waiting_writers(), 0) << f->stats().name;
+  for (const FifoProbe* f : top.context().fifos())
+    EXPECT_EQ(f->waiting_writers(), 0) << f->stats().name;
   EXPECT_EQ(top.blocked_channels().find("full"), std::string::npos) << top.blocked_channels();
 
   // The deadlock-prone corner of the real design: every FIFO at depth 1, one lane, one unit,

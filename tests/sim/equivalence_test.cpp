@@ -84,8 +84,8 @@ TEST_F(SimTest, BruteNeighborSearchDoesNotUseTheNodeGridMemory) {
   const RunConfig config = load_config("drone",
                                        {{"architecture.neighbor_search.variant", "brute"},
                                         {"planner.features.grid_neighbor_search", "false"},
-                                        {"planner.node_grid.entries", "16"},
-                                        {"planner.node_grid.linked_chunks", "0"}},
+                                        {"architecture.memories.multires_hash_grid.entries", "16"},
+                                        {"architecture.memories.multires_hash_grid.linked_chunks", "0"}},
                                        3);
   const Workload workload = make_workload(config);
   const SimRunResult sim = run_sim(config, workload);

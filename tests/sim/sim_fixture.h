@@ -15,7 +15,7 @@
 #include "models/config/run_config.h"
 #include "models/planning/planner.h"
 #include "models/workload/workload.h"
-#include "modules/common/trace_recorder.h"
+#include "plumbing/trace_recorder.h"
 #include "top/cli/checked_run.h"
 #include "top/sim/accelerator.h"
 

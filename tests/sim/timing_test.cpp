@@ -137,10 +137,10 @@ TEST_F(SimTest, FifoDepthChangesStallsAndCyclesNotThePlan) {
 TEST_F(SimTest, SmallerNodeGridMemoryRaisesProbeDepthAndCycles) {
   // 64 entries per level still hold the drone's trees (load factor ~0.84) and 4096 linked chunks
   // hold every overflow, so the tasks end solved, not memory_full.
-  const Overrides big = {{"planner.node_grid.entries", "1024"},
-                         {"planner.node_grid.linked_chunks", "4096"}};
-  const Overrides small = {{"planner.node_grid.entries", "64"},
-                           {"planner.node_grid.linked_chunks", "4096"}};
+  const Overrides big = {{"architecture.memories.multires_hash_grid.entries", "1024"},
+                         {"architecture.memories.multires_hash_grid.linked_chunks", "4096"}};
+  const Overrides small = {{"architecture.memories.multires_hash_grid.entries", "64"},
+                           {"architecture.memories.multires_hash_grid.linked_chunks", "4096"}};
   const TimedRun a = run("drone", big);
   const TimedRun b = run("drone", small);
   PlanStats sa, sb;

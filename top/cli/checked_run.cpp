@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include "models/power/power_model.h"
 #include "models/util/input_error.h"
 #include "top/sim/variants.h"
 
@@ -21,9 +20,9 @@ auto blamed(const RunConfig& config, F&& f) {
 
 // One key per concept: the variant decides whether its family's technique (T1, T2, T3) is on, for
 // the planner too. The planner's feature switch follows it, and may be given only if it agrees.
-void follow_variant(RunConfig& config, const char* family, const std::string& name,
-                    const char* feature_key, bool& feature) {
-  const bool on = variant_has_technique(family, name);
+void follow_variant(RunConfig& config, const VariantRegistry& variants, const char* family,
+                    const std::string& name, const char* feature_key, bool& feature) {
+  const bool on = variants.has_technique(family, name);
   if (config.origins.has(feature_key) && feature != on) {
     const std::string variant_key = std::string("architecture.") + family + ".variant";
     throw config.origins.error(
@@ -35,22 +34,40 @@ void follow_variant(RunConfig& config, const char* family, const std::string& na
   feature = on;
 }
 
+// The grid engine follows Neighbor Search (grid search needs the node grid, brute force builds
+// none); one named by hand must agree with it.
+void check_grid_engine(const RunConfig& config, const VariantRegistry& variants) {
+  const ArchitectureConfig& a = config.architecture;
+  if (a.grid_engine.variant.empty()) return;
+  const char* key = "architecture.grid_engine.variant";
+  const bool engine = variants.grid_engine.find(a.grid_engine.variant).technique;
+  const bool search = variants.neighbor_search.find(a.neighbor_search.variant).technique;
+  if (engine != search) {
+    throw config.origins.error(
+        key, "'" + a.grid_engine.variant + "' contradicts architecture.neighbor_search.variant '" +
+                 a.neighbor_search.variant + "' (" +
+                 config.origins.source("architecture.neighbor_search.variant") + "), which " +
+                 (search ? "searches a node grid" : "keeps no node grid") +
+                 "; leave it empty to follow the Neighbor Search variant");
+  }
+}
+
 }  // namespace
 
 RunConfig load_checked_config(const std::string& path, const Overrides& overrides) {
   RunConfig config = load_run_config(path, overrides);
   blamed(config, [&] {
+    const VariantRegistry variants = builtin_variants();
     const ArchitectureConfig& a = config.architecture;
-    (void)find_variant("sampling", a.sampling.variant);
+    (void)variants.sampling.find(a.sampling.variant);
     FeatureConfig& f = config.planner.features;
-    follow_variant(config, "neighbor_search", a.neighbor_search.variant,
+    follow_variant(config, variants, "neighbor_search", a.neighbor_search.variant,
                    "planner.features.grid_neighbor_search", f.grid_neighbor_search);
-    follow_variant(config, "collision_check", a.collision_check.variant,
+    follow_variant(config, variants, "collision_check", a.collision_check.variant,
                    "planner.features.grid_collision_check", f.grid_collision_check);
-    follow_variant(config, "tree_refinement", a.tree_refinement.variant,
+    follow_variant(config, variants, "tree_refinement", a.tree_refinement.variant,
                    "planner.features.parallel_batches", f.parallel_batches);
-    // The design as the planner will run it (the features above are final).
-    (void)evaluate_area(build_design(a, config.planner), a.tech);
+    check_grid_engine(config, variants);
     return 0;
   });
   return config;

@@ -9,8 +9,9 @@
 
 namespace scalempa {
 
-// Loads the config and checks the design it describes: module variants, memories the technology
-// table can build, area and power figures that stay finite.
+// Loads the config and checks what it selects: module variants and the planner features that
+// follow them. (The built design's memories are checked against the technology table when it is
+// elaborated: by simulate(), and by check-config through describe_design().)
 RunConfig load_checked_config(const std::string& path, const Overrides& overrides);
 
 // The robot and the tasks (from `tasks_file`, the config's workload.tasks_file, or generated),

@@ -9,6 +9,7 @@
 #include "top/cli/args.h"
 #include "top/cli/checked_run.h"
 #include "top/cli/commands.h"
+#include "top/sim/design_description.h"
 
 namespace scalempa {
 
@@ -20,7 +21,9 @@ int cmd_check_config(int argc, char** argv) {
   // The checks of run and plan, workload included (generated, or read from
   // workload.tasks_file): what they reject, this rejects.
   const RunConfig config = load_checked_config(args.positional()[0], overrides);
-  (void)load_checked_workload(config, "");
+  const Workload workload = load_checked_workload(config, "");
+  // The design it builds: its memories must fit the technology table's macros.
+  (void)describe_design(config, workload);
   if (args.has("--keys")) {
     std::cout << key_reference(config);
     return 0;

@@ -16,23 +16,20 @@ double ms(std::int64_t cycles, double mhz) {
   return static_cast<double>(cycles) / (mhz * 1000.0);
 }
 
-// The `area` and `power` sections: the design built from the config, the activity the
-// simulation counted, the technology table the config names.
+// The `area` and `power` sections: the design that was built (every part's inventory), the
+// actions the parts counted, the technology table the config names.
 void add_area_and_power(const RunConfig& config, const Workload& workload, const SimRunResult& sim,
                         Json& report) {
   const ArchitectureConfig& a = config.architecture;
-  const AreaResult area = evaluate_area(build_design(a, config.planner), a.tech);
+  const AreaResult area = evaluate_area(sim.design, a.tech);
   RunActivity act;
-  act.actions = sim.activity;
+  act.operations = sim.operations;
   for (const MemoryStats& m : sim.memories) {
     for (const BankStats& b : m.banks) act.banks.push_back({m.name, b.name, b.reads, b.writes});
   }
   for (const FifoStats& f : sim.fifos) act.fifos.push_back({f.name, f.writes, f.reads});
   act.cycles = sim.total_cycles;
   act.clock_mhz = a.clock_mhz;
-  act.robot_dof = workload.robot.dof();
-  act.node_grid_levels =
-      config.planner.features.multi_resolution ? config.planner.node_grid.levels : 1;
   const EnergyResult energy = evaluate_energy(area, a.tech, act);
   const auto plans = static_cast<std::int64_t>(sim.tasks.size());
   Json area_j = area_json(area, energy, plans);
@@ -51,7 +48,7 @@ void add_area_and_power(const RunConfig& config, const Workload& workload, const
                                                                 a.memories.obstacle_obb.entries)}};
   report["area"] = area_j;
   report["power"] = power_json(energy, plans);
-  report["power"]["actions"] = sim.activity.to_json();
+  report["power"]["actions"] = sim.actions;
 }
 
 }  // namespace

@@ -3,77 +3,145 @@
 #include <chrono>
 #include <sstream>
 
-#include "modules/collision_check/collision_check_module.h"
-#include "modules/grid_engine/grid_search_engine.h"
-#include "modules/tree_refinement/tree_refinement_module.h"
-#include "top/sim/variants.h"
+#include "memories/memory_factory.h"
+#include "models/grid/hash_grid.h"
+#include "models/power/datapath_widths.h"
+#include "models/util/input_error.h"
 
 namespace scalempa {
 
 Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
-                         const Workload& workload, TraceRecorder& trace)
+                         const Workload& workload, TraceRecorder& trace,
+                         const VariantRegistry& variants)
     : sc_core::sc_module(name),
-      net(config.architecture, config.planner, workload.robot, trace),
+      ctx_(config.architecture, config.planner, workload.robot, trace),
       workload_(workload) {
   const ArchitectureConfig& a = config.architecture;
   // Look every variant up before building anything, so a bad name fails cleanly.
-  const ModuleFactory sampling = find_variant("sampling", a.sampling.variant);
-  const ModuleFactory search = find_variant("neighbor_search", a.neighbor_search.variant);
-  const ModuleFactory collision = find_variant("collision_check", a.collision_check.variant);
-  const ModuleFactory refinement = find_variant("tree_refinement", a.tree_refinement.variant);
-  net.grid_search = variant_has_technique("neighbor_search", a.neighbor_search.variant);
-
-  const auto& m = a.memories;
-  net.tree_memory = std::make_unique<TimedMemory>("exploration_tree_memory", m.exploration_tree,
-                                                  net.clock, std::vector<std::string>{"nodes"});
-  net.node_grid_memory =
-      std::make_unique<TimedMemory>("multires_hash_grid_memory", m.node_grid, net.clock,
-                                    std::vector<std::string>{"grid", "linked"});
-  net.obstacle_grid_memory =
-      std::make_unique<TimedMemory>("obstacle_hash_grid_memory", m.obstacle_grid, net.clock,
-                                    std::vector<std::string>{"grid", "linked"});
-  net.obstacle_obb_memory = std::make_unique<TimedMemory>(
-      "obstacle_obb_memory", m.obstacle_obb, net.clock, std::vector<std::string>{"obbs"});
-  const auto& f = a.fifos;
-  net.go = net.make_fifo<int>("batch_go", 1);
-  net.search_jobs = net.make_fifo<SearchJob>("search_jobs", f.search_jobs);
-  net.extensions = net.make_fifo<int>("extensions", f.extensions);
-  net.refinement = net.make_fifo<RefineMessage>("refinement", f.refinement);
-  net.cc_requests = net.make_fifo<MotionRequest>("cc_requests", f.cc_requests);
-  net.cc_responses = net.make_fifo<MotionResponse>("cc_responses", f.cc_responses);
-
-  auto engine = std::make_unique<GridSearchEngine>("grid_search_engine", net);
-  net.engine = engine.get();
-  modules_.push_back(std::move(engine));
-  modules_.push_back(sampling("sampling", net));
-  modules_.push_back(search("neighbor_search", net));
-  modules_.push_back(collision("collision_check", net));
-  net.collision_check = modules_.back().get();
-  modules_.push_back(refinement("tree_refinement", net));
-  refinement_ = dynamic_cast<TreeRefinementModule*>(modules_.back().get());
+  const std::string engine = variants.grid_engine_for(a);
+  const auto& sampling = variants.sampling.find(a.sampling.variant);
+  const auto& search = variants.neighbor_search.find(a.neighbor_search.variant);
+  const auto& grid = variants.grid_engine.find(engine);
+  const auto& collision = variants.collision_check.find(a.collision_check.variant);
+  const auto& refinement = variants.tree_refinement.find(a.tree_refinement.variant);
+  sampling_ = sampling.make("sampling", ctx_);
+  search_ = search.make("neighbor_search", ctx_);
+  engine_ = grid.make("grid_search_engine", ctx_);
+  collision_ = collision.make("collision_check", ctx_);
+  refinement_ = refinement.make("tree_refinement", ctx_);
+  parts_info_ = {{"sampling", "sampling", sampling.name, sampling_->inventory()},
+                 {"neighbor_search", "neighbor_search", search.name, search_->inventory()},
+                 {"grid_search_engine", "grid_engine", grid.name, engine_->inventory()},
+                 {"collision_check", "collision_check", collision.name, collision_->inventory()},
+                 {"tree_refinement", "tree_refinement", refinement.name, refinement_->inventory()}};
+  build_channels();
+  build_memories();
+  for (const PartInfo& p : parts_info_) add_to_design(design_, p.inventory);
+  design_.dof = a.max_dof;
   SC_THREAD(control);
 }
 
 Accelerator::~Accelerator() = default;
 
+void Accelerator::build_channels() {
+  const FifoDepthsConfig& f = ctx_.arch.fifos;
+  const int config_bits = ctx_.arch.max_dof * kWord;
+  auto* go = ctx_.fifo<BatchStart>("batch_go", 1);
+  auto* jobs = ctx_.fifo<SearchJob>("search_jobs", f.search_jobs);
+  auto* extensions = ctx_.fifo<Candidate>("extensions", f.extensions);
+  auto* refine = ctx_.fifo<RefineMessage>("refinement", f.refinement);
+  auto* requests = ctx_.fifo<MotionRequest>("cc_requests", f.cc_requests);
+  auto* responses = ctx_.fifo<MotionResponse>("cc_responses", f.cc_responses);
+
+  sampling_->go(*go);
+  sampling_->batch_header(*refine);
+  sampling_->search_jobs(*jobs);
+  search_->search_jobs(*jobs);
+  search_->extensions(*extensions);
+  search_->refinement(*refine);
+  search_->engine(*engine_);
+  collision_->extensions(*extensions);
+  collision_->requests(*requests);
+  collision_->responses(*responses);
+  collision_->search_jobs(*jobs);
+  collision_->refinement(*refine);
+  refinement_->refinement(*refine);
+  refinement_->go(*go);
+  refinement_->cc_requests(*requests);
+  refinement_->cc_responses(*responses);
+  refinement_->engine(*engine_);
+
+  // A channel's bits are its reader's input buffer. Widths: what the hardware passes (a job and
+  // x_rand; an extension, message or response by its batch-buffer ID; a motion's two ends).
+  channels_ = {{"batch_go", 1, kWord, {"tree_refinement"}, "sampling"},
+               {"search_jobs",
+                f.search_jobs,
+                kWord + config_bits,
+                {"sampling", "collision_check"},
+                "neighbor_search"},
+               {"extensions", f.extensions, kIdBits, {"neighbor_search"}, "collision_check"},
+               {"refinement",
+                f.refinement,
+                2 + kIdBits,
+                {"sampling", "neighbor_search", "collision_check"},
+                "tree_refinement"},
+               {"cc_requests",
+                f.cc_requests,
+                2 * config_bits + kWord,
+                {"tree_refinement"},
+                "collision_check"},
+               {"cc_responses", f.cc_responses, kWord + 1, {"collision_check"}, "tree_refinement"}};
+  for (const ChannelInfo& c : channels_) {
+    for (PartInfo& p : parts_info_) {
+      if (p.name == c.reader) p.inventory.fifos.push_back({c.name, c.depth, c.width_bits});
+    }
+  }
+}
+
+void Accelerator::build_memories() {
+  for (HardwarePart* part : std::vector<HardwarePart*>{
+           sampling_.get(), search_.get(), engine_.get(), collision_.get(), refinement_.get()}) {
+    for (MemoryLink* link : part->memory_links()) {
+      auto& memory = memories_[link->memory()];
+      if (!memory) memory = make_memory(link->memory(), ctx_);
+      link->bind(*memory);
+    }
+  }
+  // In the memories' own order, whichever order the links named them.
+  for (const std::string& name : memory_names()) {
+    const auto it = memories_.find(name);
+    if (it != memories_.end()) parts_info_.push_back({name, "memory", "", it->second->inventory()});
+  }
+}
+
+std::vector<std::pair<std::string, HardwarePart*>> Accelerator::all_parts() const {
+  // Memories first: a module's start_task may read what its memory built.
+  std::vector<std::pair<std::string, HardwarePart*>> out;
+  for (const std::string& name : memory_names()) {
+    const auto it = memories_.find(name);
+    if (it != memories_.end()) out.emplace_back(name, it->second.get());
+  }
+  // Tree Refinement last: its start_task starts the task.
+  out.emplace_back("sampling", sampling_.get());
+  out.emplace_back("neighbor_search", search_.get());
+  out.emplace_back("grid_search_engine", engine_.get());
+  out.emplace_back("collision_check", collision_.get());
+  out.emplace_back("tree_refinement", refinement_.get());
+  return out;
+}
+
 void Accelerator::control() {
-  auto* cc = dynamic_cast<CollisionCheckModule*>(net.collision_check);
-  const int batch = net.planner.batch_size();
+  const int batch = ctx_.planner.batch_size();
   for (const Task& task : workload_.tasks.tasks) {
     const auto wall0 = std::chrono::steady_clock::now();
-    task_ = std::make_unique<SimTask>(net.planner, net.robot, task, batch);
-    net.task = task_.get();
-    net.engine->start_task(*task_);
-    cc->start_task(*task_);
-    const std::int64_t start = net.clock.now();
-    refinement_->task_start.notify(sc_core::SC_ZERO_TIME);
-    sc_core::wait(refinement_->task_done);
+    task_ = std::make_unique<TaskContext>(ctx_.planner, ctx_.robot, task, batch);
+    const std::int64_t start = ctx_.clock.now();
+    for (const auto& [name, p] : all_parts()) p->start_task(*task_);
+    sc_core::wait(refinement_->task_done());
     tree_size_ = task_->kernel.tree().size();
     SimTaskResult r;
-    r.cycles = net.clock.now() - start;
-    // Only the grid variants hold memory figures; a brute-force variant adds nothing.
-    if (net.grid_search) net.engine->index()->finish(task_->stats);
-    cc->finish(task_->stats);
+    r.cycles = ctx_.clock.now() - start;
+    for (const auto& [name, p] : all_parts()) p->finish_task(task_->stats);
     r.plan = task_->kernel.result(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0)
             .count());
@@ -86,30 +154,37 @@ void Accelerator::control() {
 }
 
 void Accelerator::trace_signals(sc_core::sc_trace_file* file) {
-  for (FifoProbe* f : net.fifos)
+  for (FifoProbe* f : ctx_.fifos())
     sc_core::sc_trace(file, f->occupancy(), f->stats().name + ".occupancy");
-  for (UnitActivity* u : net.units) sc_core::sc_trace(file, u->busy_flag(), u->name() + ".busy");
+  for (UnitActivity* u : ctx_.units()) sc_core::sc_trace(file, u->busy_flag(), u->name() + ".busy");
   sc_core::sc_trace(file, tree_size_, "tree_size");
 }
 
 SimRunResult Accelerator::collect() const {
   SimRunResult r;
   r.tasks = results_;
-  r.total_cycles = net.clock.now();
-  r.activity = net.activity;
-  for (const FifoProbe* f : net.fifos) r.fifos.push_back(f->stats());
-  for (const UnitActivity* u : net.units)
+  r.total_cycles = ctx_.clock.now();
+  r.design = design_;
+  for (const FifoProbe* f : ctx_.fifos()) r.fifos.push_back(f->stats());
+  for (const UnitActivity* u : ctx_.units())
     r.units.push_back({u->name(), u->kind(), u->busy_cycles()});
-  for (const TimedMemory* m : {net.tree_memory.get(), net.node_grid_memory.get(),
-                               net.obstacle_grid_memory.get(), net.obstacle_obb_memory.get()}) {
-    r.memories.push_back({m->name(), m->ports(), m->latency(), m->banks(), m->queue_cycles()});
+  r.actions = nlohmann::ordered_json::object();
+  for (const auto& [name, p] : all_parts()) {
+    r.operations[p->inventory().name].add(p->actions().operations());
+    if (!p->actions().to_json().empty()) r.actions[name] = p->actions().to_json();
+  }
+  for (const std::string& name : memory_names()) {
+    const auto it = memories_.find(name);
+    if (it == memories_.end()) continue;
+    const PortedMemory& m = *it->second;
+    r.memories.push_back({m.name(), m.ports(), m.latency(), m.banks(), m.queue_cycles()});
   }
   return r;
 }
 
 std::string Accelerator::blocked_channels() const {
   std::ostringstream o;
-  for (const FifoProbe* f : net.fifos) {
+  for (const FifoProbe* f : ctx_.fifos()) {
     const FifoStats s = f->stats();
     if (f->waiting_writers() > 0)
       o << "  " << s.name << ": full (" << f->size() << "/" << s.depth << "), "
@@ -126,8 +201,17 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
   const auto wall0 = std::chrono::steady_clock::now();
   // sc_stop() is how a finished run ends, and the VCD's timescale is ours: their notices are noise.
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
-  Accelerator top("scalempa", config, workload, trace);
-  top.on_task_done = options.on_task_done;
+  const VariantRegistry builtin = builtin_variants();
+  const VariantRegistry& variants = options.variants ? *options.variants : builtin;
+  std::unique_ptr<Accelerator> top;
+  try {
+    top = std::make_unique<Accelerator>("scalempa", config, workload, trace, variants);
+    // The memories must be buildable from the table's macros before anything runs.
+    (void)evaluate_area(top->design(), config.architecture.tech);
+  } catch (const KeyError& e) {
+    throw config.origins.error(e.key(), e.problem());
+  }
+  top->on_task_done = options.on_task_done;
   sc_core::sc_trace_file* vcd = nullptr;
   if (!options.vcd_path.empty()) {
     std::string base = options.vcd_path;
@@ -135,17 +219,17 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
       base.resize(base.size() - 4);
     vcd = sc_core::sc_create_vcd_trace_file(base.c_str());
     vcd->set_time_unit(1, sc_core::SC_NS);
-    top.trace_signals(vcd);
+    top->trace_signals(vcd);
   }
   sc_core::sc_start();
   if (vcd) sc_core::sc_close_vcd_trace_file(vcd);
-  SimRunResult r = top.collect();
-  if (!top.finished()) {
+  SimRunResult r = top->collect();
+  if (!top->finished()) {
     r.deadlock = true;
     r.deadlock_report = "simulation stopped making progress at cycle " +
-                        std::to_string(top.net.clock.now()) + " during task " +
+                        std::to_string(top->context().clock.now()) + " during task " +
                         std::to_string(r.tasks.size()) + "; blocked channels:\n" +
-                        top.blocked_channels();
+                        top->blocked_channels();
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;

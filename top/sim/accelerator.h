@@ -1,8 +1,10 @@
 #pragma once
-// The ScaleMPA accelerator as one SystemC design: the netlist built from the config (memories,
-// FIFOs, the module variants it names) and a controller that runs the tasks one after another.
-// A task's latency is the simulated time from its start to its last commit.
+// The ScaleMPA accelerator as one SystemC design: the five module variants the config names, the
+// channels between their ports, the memory subsystems their links name (and only those), and a
+// controller that runs the tasks one after another. A task's latency is the simulated time from
+// its start to its last commit.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,12 +12,11 @@
 #include <systemc>
 
 #include "models/config/run_config.h"
+#include "models/power/power_model.h"
 #include "models/workload/workload.h"
-#include "modules/common/netlist.h"
+#include "top/sim/variants.h"
 
 namespace scalempa {
-
-class TreeRefinementModule;
 
 struct SimTaskResult {
   PlanResult plan;
@@ -36,6 +37,23 @@ struct MemoryStats {
   std::int64_t queue_cycles = 0;
 };
 
+// One part of the built design, for `scalempa netlist` and the reports.
+struct PartInfo {
+  std::string name;     // its SystemC name
+  std::string family;   // sampling, ..., or "memory"
+  std::string variant;  // the variant built (memories: empty)
+  ModuleDesign inventory;
+};
+
+// A channel of the top level: who writes it, who reads it.
+struct ChannelInfo {
+  std::string name;
+  int depth = 0;
+  int width_bits = 0;
+  std::vector<std::string> writers;
+  std::string reader;
+};
+
 struct SimRunResult {
   std::vector<SimTaskResult> tasks;
   std::int64_t total_cycles = 0;
@@ -44,20 +62,27 @@ struct SimRunResult {
   std::vector<FifoStats> fifos;
   std::vector<UnitStats> units;
   std::vector<MemoryStats> memories;
-  ActivityCounts activity;  // compute actions of the modules, for the power model
+  Design design;                                      // what was built, for area
+  std::map<std::string, OperationCounts> operations;  // of every part's actions, per module
+  nlohmann::ordered_json actions;                     // every part's action counts
   double wall_seconds = 0;
 };
 
 class Accelerator : public sc_core::sc_module {
  public:
   SC_HAS_PROCESS(Accelerator);
+  // Throws KeyError for an unknown variant.
   Accelerator(sc_core::sc_module_name name, const RunConfig& config, const Workload& workload,
-              TraceRecorder& trace);
+              TraceRecorder& trace, const VariantRegistry& variants);
   ~Accelerator() override;
 
-  Netlist net;
+  const BuildContext& context() const { return ctx_; }
   bool finished() const { return finished_; }
   std::function<void(int)> on_task_done;
+  // The built design: every module and memory with its inventory, and the top-level channels.
+  const std::vector<PartInfo>& parts() const { return parts_info_; }
+  const std::vector<ChannelInfo>& channels() const { return channels_; }
+  const Design& design() const { return design_; }
   // Registers FIFO occupancies, unit busy flags and the tree size with a VCD file.
   void trace_signals(sc_core::sc_trace_file* file);
   // Statistics of everything, and the results of the tasks done so far.
@@ -66,13 +91,25 @@ class Accelerator : public sc_core::sc_module {
   std::string blocked_channels() const;
 
  private:
+  void build_channels();
+  void build_memories();
   void control();
+  // Every module and memory with its name, in task-start order.
+  std::vector<std::pair<std::string, HardwarePart*>> all_parts() const;
 
+  BuildContext ctx_;
   const Workload& workload_;
-  std::vector<std::unique_ptr<sc_core::sc_module>> modules_;
-  TreeRefinementModule* refinement_ = nullptr;
+  std::unique_ptr<SamplingIf> sampling_;
+  std::unique_ptr<NeighborSearchIf> search_;
+  std::unique_ptr<GridEngineIf> engine_;
+  std::unique_ptr<CollisionCheckIf> collision_;
+  std::unique_ptr<TreeRefinementIf> refinement_;
+  std::map<std::string, std::unique_ptr<PortedMemory>> memories_;
+  std::vector<PartInfo> parts_info_;
+  std::vector<ChannelInfo> channels_;
+  Design design_;
   std::vector<SimTaskResult> results_;
-  std::unique_ptr<SimTask> task_;
+  std::unique_ptr<TaskContext> task_;
   int tree_size_ = 0;
   bool finished_ = false;
 };
@@ -81,11 +118,14 @@ struct SimOptions {
   std::string vcd_path;  // empty: no VCD
   // Called after each task with the number of tasks done (progress reports).
   std::function<void(int)> on_task_done;
+  // The variants to build from; null: builtin_variants().
+  const VariantRegistry* variants = nullptr;
 };
 
 // Elaborates and runs the whole task set (once per process: SystemC elaborates once). A run that
 // stops making progress before the tasks are done is reported as a deadlock, with the blocked
-// channels.
+// channels. The design's area is evaluated before the simulation starts, so a memory the
+// technology table cannot build fails at once (KeyError blamed on its config line).
 SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRecorder& trace,
                       const SimOptions& options);
 

@@ -1,12 +1,18 @@
 // The module variants, one line each: SCALEMPA_VARIANT(family, name, factory, technique). A new
-// variant is a new file defining its factory (a ModuleFactory) plus one line here; the
-// architecture config selects it by name (architecture.<family>.variant). `technique` says whether
-// the variant has its family's ScaleMPA technique on, which the software planner then follows:
-// tree_refinement, T1 (planner.features.parallel_batches); neighbor_search, T2
-// (grid_neighbor_search); collision_check, T3 (grid_collision_check). Sampling has none.
+// variant is a new file defining its factory (std::unique_ptr<FamilyIf> factory(const char*,
+// BuildContext&)) plus one line here; the architecture config selects it by name
+// (architecture.<family>.variant). `technique` says whether the variant has its family's
+// ScaleMPA technique on, which the software planner then follows: tree_refinement, T1
+// (planner.features.parallel_batches); neighbor_search, T2 (grid_neighbor_search);
+// collision_check, T3 (grid_collision_check). The grid engine follows Neighbor Search: the first
+// grid_engine variant with the same technique is built unless architecture.grid_engine.variant
+// names one. Sampling has no technique. A test (or a tool) may add variants at run time to a
+// VariantRegistry of its own (top/sim/variants.h).
 SCALEMPA_VARIANT(sampling, lfsr, make_lfsr_sampling, true)
 SCALEMPA_VARIANT(neighbor_search, grid, make_grid_neighbor_search, true)
 SCALEMPA_VARIANT(neighbor_search, brute, make_brute_neighbor_search, false)
+SCALEMPA_VARIANT(grid_engine, multires, make_multires_grid_engine, true)
+SCALEMPA_VARIANT(grid_engine, none, make_no_grid_engine, false)
 SCALEMPA_VARIANT(collision_check, grid, make_grid_collision_check, true)
 SCALEMPA_VARIANT(collision_check, brute, make_brute_collision_check, false)
 SCALEMPA_VARIANT(tree_refinement, speculative, make_speculative_tree_refinement, true)

@@ -1,59 +1,87 @@
 #include "top/sim/variants.h"
 
+#include <stdexcept>
+
 #include "models/util/input_error.h"
 
 namespace scalempa {
 
 #define SCALEMPA_VARIANT(family, name, factory, technique) \
-  std::unique_ptr<sc_core::sc_module> factory(const char*, Netlist&);
+  decltype(VariantRegistry::family)::Made factory(const char*, BuildContext&);
 #include "top/sim/variant_list.h"
 #undef SCALEMPA_VARIANT
 
-namespace {
-
-struct Variant {
-  const char* family;
-  const char* name;
-  ModuleFactory make;
-  bool technique;
-};
-
-constexpr Variant kVariants[] = {
-#define SCALEMPA_VARIANT(family, name, factory, technique) {#family, #name, &factory, technique},
-#include "top/sim/variant_list.h"
-#undef SCALEMPA_VARIANT
-};
-
-}  // namespace
-
-std::vector<std::string> variant_names(const std::string& family) {
-  std::vector<std::string> names;
-  for (const Variant& v : kVariants) {
-    if (family == v.family) names.emplace_back(v.name);
+template <class FamilyIf>
+void VariantFamily<FamilyIf>::add(const std::string& name, VariantFactory<FamilyIf> make,
+                                  bool technique) {
+  for (const Entry& e : entries_) {
+    if (e.name == name) throw std::logic_error(family_ + " variant '" + name + "' added twice");
   }
-  return names;
+  entries_.push_back({name, std::move(make), technique});
 }
 
-namespace {
-
-const Variant& variant(const std::string& family, const std::string& name) {
-  for (const Variant& v : kVariants) {
-    if (family == v.family && name == v.name) return v;
+template <class FamilyIf>
+const typename VariantFamily<FamilyIf>::Entry& VariantFamily<FamilyIf>::find(
+    const std::string& name) const {
+  for (const Entry& e : entries_) {
+    if (e.name == name) return e;
   }
   std::string known;
-  for (const auto& n : variant_names(family)) known += (known.empty() ? "" : ", ") + n;
-  throw KeyError("architecture." + family + ".variant",
+  for (const auto& n : names()) known += (known.empty() ? "" : ", ") + n;
+  throw KeyError("architecture." + family_ + ".variant",
                  "unknown variant '" + name + "' (known: " + known + ")");
 }
 
-}  // namespace
-
-ModuleFactory find_variant(const std::string& family, const std::string& name) {
-  return variant(family, name).make;
+template <class FamilyIf>
+std::string VariantFamily<FamilyIf>::first_with(bool technique) const {
+  for (const Entry& e : entries_) {
+    if (e.technique == technique) return e.name;
+  }
+  return {};
 }
 
-bool variant_has_technique(const std::string& family, const std::string& name) {
-  return variant(family, name).technique;
+template <class FamilyIf>
+std::vector<std::string> VariantFamily<FamilyIf>::names() const {
+  std::vector<std::string> out;
+  for (const Entry& e : entries_) out.push_back(e.name);
+  return out;
+}
+
+namespace {
+
+// Calls f(family) on the family named `name`.
+template <class F>
+auto with_family(const VariantRegistry& r, const std::string& name, F&& f) {
+  if (name == "sampling") return f(r.sampling);
+  if (name == "neighbor_search") return f(r.neighbor_search);
+  if (name == "grid_engine") return f(r.grid_engine);
+  if (name == "collision_check") return f(r.collision_check);
+  if (name == "tree_refinement") return f(r.tree_refinement);
+  throw std::logic_error("no module family '" + name + "'");
+}
+
+}  // namespace
+
+std::vector<std::string> VariantRegistry::names(const std::string& family) const {
+  return with_family(*this, family, [](const auto& f) { return f.names(); });
+}
+
+bool VariantRegistry::has_technique(const std::string& family, const std::string& name) const {
+  return with_family(*this, family, [&](const auto& f) { return f.find(name).technique; });
+}
+
+std::string VariantRegistry::grid_engine_for(const ArchitectureConfig& arch) const {
+  if (!arch.grid_engine.variant.empty()) return arch.grid_engine.variant;
+  const bool grid = neighbor_search.find(arch.neighbor_search.variant).technique;
+  return grid_engine.first_with(grid);
+}
+
+VariantRegistry builtin_variants() {
+  VariantRegistry r;
+#define SCALEMPA_VARIANT(family, name, factory, technique) r.family.add(#name, &factory, technique);
+#include "top/sim/variant_list.h"
+#undef SCALEMPA_VARIANT
+  return r;
 }
 
 }  // namespace scalempa

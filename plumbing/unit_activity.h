@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "modules/common/clock.h"
+#include "plumbing/clock.h"
 
 namespace scalempa {
 

@@ -1,4 +1,4 @@
-#include "modules/common/trace_recorder.h"
+#include "plumbing/trace_recorder.h"
 
 namespace scalempa {
 

@@ -1,27 +1,27 @@
-#include "memories/timed_memory.h"
+#include "plumbing/ported_memory.h"
 
 #include <algorithm>
 
 namespace scalempa {
 
-TimedMemory::TimedMemory(sc_core::sc_module_name name, const MemoryPortsConfig& config,
-                         const Clock& clock, std::vector<std::string> banks)
+PortedMemory::PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig& config,
+                           const Clock& clock, std::vector<std::string> banks)
     : sc_core::sc_module(name),
       socket("socket"),
       config_(config),
       clock_(clock),
       port_free_(static_cast<std::size_t>(config.ports), 0) {
   for (auto& b : banks) banks_.push_back({std::move(b), 0, 0});
-  socket.register_b_transport(this, &TimedMemory::b_transport);
+  socket.register_b_transport(this, &PortedMemory::b_transport);
 }
 
-std::int64_t TimedMemory::accesses() const {
+std::int64_t PortedMemory::accesses() const {
   std::int64_t n = 0;
   for (const auto& b : banks_) n += b.reads + b.writes;
   return n;
 }
 
-void TimedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
+void PortedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
   AccessExtension* ext = nullptr;
   trans.get_extension(ext);
   const int count = ext ? ext->count : 1;

@@ -10,7 +10,8 @@
 #include <systemc>
 
 #include "models/util/rng.h"
-#include "modules/common/clock.h"
+#include "plumbing/clock.h"
+#include "plumbing/fifo_ports.h"
 
 namespace scalempa {
 
@@ -44,12 +45,15 @@ struct BackpressureSettings {
 };
 
 template <class T>
-class BoundedFifo : public sc_core::sc_prim_channel, public FifoProbe {
+class BoundedFifo : public sc_core::sc_prim_channel,
+                    public FifoReadIf<T>,
+                    public FifoWriteIf<T>,
+                    public FifoProbe {
  public:
   BoundedFifo(const char* name, int depth, const Clock& clock, const BackpressureSettings& bp)
       : sc_core::sc_prim_channel(name), depth_(depth), clock_(clock), bp_(bp), rng_(bp.seed) {}
 
-  void write(const T& value) {
+  void write(const T& value) override {
     if (bp_.probability > 0 && rng_.uniform() < bp_.probability) {
       const auto k =
           1 + static_cast<std::int64_t>(rng_.below(static_cast<std::uint64_t>(bp_.max_cycles)));
@@ -71,7 +75,7 @@ class BoundedFifo : public sc_core::sc_prim_channel, public FifoProbe {
     write_event_.notify(sc_core::SC_ZERO_TIME);
   }
 
-  T read() {
+  T read() override {
     while (queue_.empty()) {
       const std::int64_t t0 = clock_.now();
       ++waiting_readers_;

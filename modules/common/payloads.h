@@ -1,0 +1,46 @@
+#pragma once
+// What travels on the FIFO channels between the module families: the payload structs
+// themselves, so no module reaches into another's state. A candidate (models/planning: x_rand,
+// its nearest node, x_new, X_near, parent and rewires) flows from Sampling through Neighbor
+// Search and Collision Check to Tree Refinement, each adding what it computed.
+#include <cstdint>
+
+#include "models/planning/rrt_kernel.h"
+
+namespace scalempa {
+
+// Tree Refinement -> Sampling: draw the next batch.
+struct BatchStart {
+  std::int64_t batch = 0;
+};
+
+// A job for a Neighbor Search lane: the nearest node to c.x_rand (from Sampling; `batch_size`
+// samples are in the batch, which deduplication waits for), or X_near of c.x_new (from Collision
+// Check once the extension is free).
+struct SearchJob {
+  enum Kind { kNearest, kNeighborhood } kind = kNearest;
+  Candidate candidate;
+  int batch_size = 0;
+};
+
+// A message to Tree Refinement: the batch header (`count` samples accepted), a candidate with its
+// neighbourhood ready, or a candidate dropped (deduplication or a colliding extension).
+struct RefineMessage {
+  enum Kind { kBatch, kReady, kDropped } kind = kReady;
+  Candidate candidate;
+  int count = 0;  // kBatch: samples accepted
+  int drawn = 0;  // kBatch: samples drawn, accepted or not
+};
+
+// A motion to check, from Tree Refinement (parent, rewire and goal motions).
+struct MotionRequest {
+  Config from, to;
+  int tag = 0;
+};
+
+struct MotionResponse {
+  int tag = 0;
+  bool free = false;
+};
+
+}  // namespace scalempa

@@ -1,0 +1,70 @@
+#pragma once
+// What every module and memory is built from: the configs, the robot, the clock, the trace
+// recorder, and the registries that give the reports, the VCD and the deadlock diagnosis every
+// FIFO and unit. The top level owns it; it holds no module and no channel of the top level, so a
+// part can reach another only through the ports the top level binds.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/config/architecture_config.h"
+#include "models/config/planner_config.h"
+#include "models/robot/robot.h"
+#include "models/util/rng.h"
+#include "plumbing/bounded_fifo.h"
+#include "plumbing/clock.h"
+#include "plumbing/trace_recorder.h"
+#include "plumbing/unit_activity.h"
+
+namespace scalempa {
+
+class BuildContext {
+ public:
+  BuildContext(const ArchitectureConfig& a, const PlannerConfig& p, const Robot& r,
+               TraceRecorder& t)
+      : arch(a), planner(p), robot(r), clock(a.clock_mhz), trace(t) {}
+  BuildContext(const BuildContext&) = delete;
+  BuildContext& operator=(const BuildContext&) = delete;
+
+  const ArchitectureConfig arch;
+  const PlannerConfig planner;
+  const Robot& robot;
+  const Clock clock;
+  TraceRecorder& trace;
+
+  // A FIFO with the given depth, registered for statistics and owned here (a module's internal
+  // stage buffers and the top level's channels alike). The FIFO's bits are its owner's inventory.
+  template <class T>
+  BoundedFifo<T>* fifo(const std::string& name, int depth) {
+    auto f = std::make_unique<BoundedFifo<T>>(name.c_str(), depth, clock, backpressure());
+    BoundedFifo<T>* raw = f.get();
+    fifos_.push_back(raw);
+    owned_fifos_.push_back(std::move(f));
+    return raw;
+  }
+  UnitActivity* unit(const std::string& name, const std::string& kind) {
+    owned_units_.push_back(std::make_unique<UnitActivity>(name, kind));
+    units_.push_back(owned_units_.back().get());
+    return owned_units_.back().get();
+  }
+
+  const std::vector<FifoProbe*>& fifos() const { return fifos_; }
+  const std::vector<UnitActivity*>& units() const { return units_; }
+
+ private:
+  // MatchLib-Pacer-style backpressure, seeded per FIFO by its creation index.
+  BackpressureSettings backpressure() const {
+    BackpressureSettings b;
+    b.probability = arch.backpressure.probability;
+    b.max_cycles = arch.backpressure.max_cycles;
+    b.seed = derive_seed(static_cast<std::uint64_t>(arch.backpressure.seed), fifos_.size());
+    return b;
+  }
+
+  std::vector<FifoProbe*> fifos_;
+  std::vector<UnitActivity*> units_;
+  std::vector<std::unique_ptr<FifoProbe>> owned_fifos_;
+  std::vector<std::unique_ptr<UnitActivity>> owned_units_;
+};
+
+}  // namespace scalempa

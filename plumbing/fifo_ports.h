@@ -1,0 +1,26 @@
+#pragma once
+// The ports a module reads and writes its channels through. A module declares InPort<T> and
+// OutPort<T> members carrying the payload structs themselves; the top level binds them to
+// BoundedFifo<T> channels, so no module names another module or its channels.
+#include <systemc>
+
+namespace scalempa {
+
+template <class T>
+class FifoReadIf : public virtual sc_core::sc_interface {
+ public:
+  virtual T read() = 0;
+};
+
+template <class T>
+class FifoWriteIf : public virtual sc_core::sc_interface {
+ public:
+  virtual void write(const T& value) = 0;
+};
+
+template <class T>
+using InPort = sc_core::sc_port<FifoReadIf<T>>;
+template <class T>
+using OutPort = sc_core::sc_port<FifoWriteIf<T>>;
+
+}  // namespace scalempa

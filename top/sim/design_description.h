@@ -1,0 +1,26 @@
+#pragma once
+// The design a config builds, without simulating it: its parts (modules with their variants, and
+// memories) and their inventories, the top-level channels, every FIFO with its depth and every
+// memory with its ports, latency and banks. `scalempa netlist` prints it and check-config checks
+// it; the power model's tests evaluate it. Elaborates in the current SystemC context (once per
+// process, or after a fresh context in tests).
+#include <vector>
+
+#include "top/sim/accelerator.h"
+
+namespace scalempa {
+
+struct DesignDescription {
+  std::vector<PartInfo> parts;
+  std::vector<ChannelInfo> channels;
+  std::vector<FifoStats> fifos;  // name and depth of every FIFO, stage buffers included
+  std::vector<MemoryStats> memories;
+  Design design;
+};
+
+// Throws the config's one-line error (InputError) for an unknown variant or a memory the
+// technology table cannot build.
+DesignDescription describe_design(const RunConfig& config, const Workload& workload,
+                                  const VariantRegistry* variants = nullptr);
+
+}  // namespace scalempa
