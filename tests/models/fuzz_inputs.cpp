@@ -1,0 +1,63 @@
+// The fuzz cases' starting points, made once before any fork: each shipped config (its text,
+// its resolved form and its key paths), a generated task set and the robot to validate it.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli_harness.h"
+#include "fuzz_harness.h"
+#include "models/config/run_config.h"
+#include "models/robot/robot.h"
+#include "models/workload/task_generator.h"
+#include "models/workload/task_set.h"
+
+namespace scalempa::fuzz {
+using namespace cli_harness;
+
+namespace {
+
+// Every key path below `at` in `j` (sections and leaves; a list of objects gives its indices).
+void key_paths(const Json& j, const std::string& at, std::vector<std::string>& out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string p = at.empty() ? it.key() : at + "." + it.key();
+      out.push_back(p);
+      key_paths(it.value(), p, out);
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      if (!j[i].is_object()) continue;  // lists of numbers are leaves
+      const std::string p = at + "." + std::to_string(i);
+      out.push_back(p);
+      key_paths(j[i], p, out);
+    }
+  }
+}
+
+}  // namespace
+
+const std::vector<RobotInputs>& inputs() {
+  static const std::vector<RobotInputs> all = [] {
+    std::vector<RobotInputs> v;
+    for (const char* name : kRobots) {
+      RobotInputs r;
+      r.name = name;
+      r.config_path = config(name);
+      r.config_text = slurp(r.config_path);
+      const RunConfig c = load_run_config(r.config_path);
+      r.resolved = resolved_config_json(c);
+      key_paths(r.resolved, "", r.keys);
+      r.robot = std::make_unique<Robot>(Robot::from_spec(c.robot, c.workload.workspace));
+      GeneratorOptions o;
+      o.obstacles = 3;
+      o.tasks = 2;
+      o.seed = 11;
+      r.tasks = to_json(generate_tasks(*r.robot, o));
+      v.push_back(std::move(r));
+    }
+    return v;
+  }();
+  return all;
+}
+
+}  // namespace scalempa::fuzz

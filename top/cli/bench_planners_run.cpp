@@ -1,0 +1,121 @@
+// bench-planners' runs: the standard settings (five drone workspaces, five obstacle counts per
+// arm), the planner list, and one setting's run: its config with the workload and stride
+// replaced, its generated tasks, and every planner on every task (one planner object per
+// setting), with progress lines on stderr.
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "models/config/run_config.h"
+#include "models/planning/planner.h"
+#include "models/util/input_error.h"
+#include "models/workload/workload.h"
+#include "top/cli/bench_planners.h"
+
+namespace scalempa::bench_planners {
+
+std::vector<Setting> standard_settings(const std::string& which) {
+  std::vector<Setting> out;
+  const bool all = which == "all";
+  if (all || which == "drone") {
+    for (int k = 0; k < 5; ++k) out.push_back({"drone", 40.0 * (1 << k), 10 * (1 << k), 2.0});
+  }
+  for (const char* arm : {"viperx300", "rozum", "baxter"}) {
+    if (all || which == "arms" || which == arm) {
+      for (int m = 5; m <= 25; m += 5) out.push_back({arm, 0, m, 0.1});
+    }
+  }
+  if (out.empty()) {
+    throw InputError("--settings " + which +
+                     ": expected all, drone, arms, viperx300, rozum or baxter");
+  }
+  return out;
+}
+
+std::vector<std::string> parse_planners(const std::string& list) {
+  const std::vector<std::string> known = planner_names();
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  std::string name;
+  while (std::getline(in, name, ',')) {
+    if (name.empty()) continue;
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string k;
+      for (const auto& n : known) k += (k.empty() ? "" : ", ") + n;
+      throw InputError("--planners " + list + ": unknown planner '" + name + "' (known: " + k +
+                       ")");
+    }
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  if (out.empty())
+    throw InputError("--planners " + list + ": expected a comma-separated list of planners");
+  return out;
+}
+
+SettingResult run_setting(const Setting& setting, const std::vector<std::string>& planners,
+                          int tasks, std::int64_t seed, int number, int count) {
+  SettingResult out;
+  out.setting = setting;
+  const std::string tag =
+      "[" + std::to_string(number) + "/" + std::to_string(count) + "] " + setting.name();
+  RunConfig config = load_run_config(default_config_dir() + "/" + setting.robot + ".yaml");
+  config.workload.tasks_file.clear();
+  if (setting.robot == "drone") config.workload.workspace = setting.workspace;
+  config.workload.obstacles = setting.obstacles;
+  config.workload.tasks = tasks;
+  config.workload.seed = seed;
+  config.planner.stride = setting.stride;
+
+  const auto g0 = Clock::now();
+  Workload workload;
+  try {
+    workload = load_workload(config, "");
+  } catch (const InputError& e) {
+    out.error = e.what();
+    std::cerr << tag << ": tasks could not be generated: " << e.what() << "\n";
+    return out;
+  }
+  out.generate_ms = std::chrono::duration<double, std::milli>(Clock::now() - g0).count();
+  out.dof = workload.robot.dof();
+  out.tasks = static_cast<int>(workload.tasks.tasks.size());
+  std::cerr << tag << ": " << out.tasks << " tasks generated in " << fmt_ms(out.generate_ms)
+            << " ms\n";
+
+  const PlanOptions options;
+  for (const std::string& name : planners) {
+    auto planner = make_planner(name, config.planner, workload.robot);
+    Totals t;
+    const auto p0 = Clock::now();
+    for (const Task& task : workload.tasks.tasks) {
+      const PlanResult r = planner->plan(task, options);
+      ++t.tasks;
+      t.wall_ms += r.wall_ms;
+      t.iterations += r.iterations;
+      t.sat_tests += r.stats.sat_tests;
+      t.distance_evals += r.stats.distance_evals;
+      if (r.success) {
+        ++t.successes;
+        t.path_cost += r.path_cost;
+      }
+      t.per_task.push_back({{"id", r.task_id},
+                            {"success", r.success},
+                            {"termination", r.termination},
+                            {"path_cost", r.success ? Json(r.path_cost) : Json(nullptr)},
+                            {"iterations", r.iterations},
+                            {"wall_ms", r.wall_ms},
+                            {"sat_tests", r.stats.sat_tests},
+                            {"distance_evals", r.stats.distance_evals}});
+    }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - p0).count();
+    std::cerr << tag << ": " << name << ": " << t.successes << "/" << t.tasks << " solved, mean "
+              << fmt_ms(t.mean_ms()) << " ms/task, " << t.sat_tests << " SAT tests, "
+              << t.distance_evals << " distance evals (" << fixed(elapsed, 1) << " s)\n";
+    out.planners.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace scalempa::bench_planners
