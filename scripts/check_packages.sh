@@ -17,7 +17,8 @@
 #              `c++ -print-file-name=libNAME.so`, then .a), plus the compiler's implicit libraries
 #              and start files (CMAKE_CXX_IMPLICIT_LINK_LIBRARIES), plus every shared object the
 #              built executables load (ldd);
-#   tools      the compiler, cc1plus, ar, ranlib, ld, make, cmake and pkg-config CMake used.
+#   tools      the compiler, cc1plus, ar, ranlib, ld, make, cmake and pkg-config CMake used, and
+#              Graphviz's dot the tests run (DOT_EXECUTABLE, tests/CMakeLists.txt).
 # Each file is looked up with one batched `dpkg -S`, under its own name, its realpath and their
 # merged-/usr aliases (/lib/x <-> /usr/lib/x, /bin <-> /usr/bin, ...): dpkg records a file under
 # the name its package ships it with, which may be either. A symlink such as libfoo.so (owned by
@@ -122,7 +123,7 @@ sort -u "$tmp/libs.all" -o "$tmp/libs.all"
 # --- tools.
 {
   for v in CMAKE_CXX_COMPILER CMAKE_AR CMAKE_RANLIB CMAKE_LINKER CMAKE_MAKE_PROGRAM CMAKE_COMMAND \
-    PKG_CONFIG_EXECUTABLE; do
+    PKG_CONFIG_EXECUTABLE DOT_EXECUTABLE; do
     cache_var "$v"
   done
   "$cxx" -print-prog-name=cc1plus

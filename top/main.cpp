@@ -26,6 +26,8 @@ const std::map<std::string, Command>& commands() {
         "[--axis-aligned] [--max-tries K]"}},
       {"check-config",
        {scalempa::cmd_check_config, "check-config CONFIG [--set key.path=value ...] [--keys]"}},
+      {"netlist",
+       {scalempa::cmd_netlist, "netlist CONFIG [--dot FILE] [--set key.path=value ...]"}},
       {"run",
        {scalempa::cmd_run,
         "run CONFIG [--tasks FILE] --report FILE [--vcd FILE] [--trace FILE] "

@@ -5,6 +5,7 @@ namespace scalempa {
 
 int cmd_gen_tasks(int argc, char** argv);
 int cmd_check_config(int argc, char** argv);
+int cmd_netlist(int argc, char** argv);
 int cmd_plan(int argc, char** argv);
 int cmd_run(int argc, char** argv);
 int cmd_bench_planners(int argc, char** argv);

@@ -1,5 +1,6 @@
 #include "top/sim/accelerator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -99,12 +100,17 @@ void Accelerator::build_channels() {
 }
 
 void Accelerator::build_memories() {
-  for (HardwarePart* part : std::vector<HardwarePart*>{
-           sampling_.get(), search_.get(), engine_.get(), collision_.get(), refinement_.get()}) {
-    for (MemoryLink* link : part->memory_links()) {
+  // In parts_info_'s order, so that each module's info records the memories it links.
+  const std::vector<HardwarePart*> modules{sampling_.get(), search_.get(), engine_.get(),
+                                           collision_.get(), refinement_.get()};
+  for (std::size_t i = 0; i < modules.size(); ++i) {
+    std::vector<std::string>& linked = parts_info_[i].memories;
+    for (MemoryLink* link : modules[i]->memory_links()) {
       auto& memory = memories_[link->memory()];
       if (!memory) memory = make_memory(link->memory(), ctx_);
       link->bind(*memory);
+      if (std::find(linked.begin(), linked.end(), link->memory()) == linked.end())
+        linked.push_back(link->memory());
     }
   }
   // In the memories' own order, whichever order the links named them.

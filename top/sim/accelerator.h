@@ -43,6 +43,7 @@ struct PartInfo {
   std::string family;   // sampling, ..., or "memory"
   std::string variant;  // the variant built (memories: empty)
   ModuleDesign inventory;
+  std::vector<std::string> memories;  // the memories its links are bound to, in link order
 };
 
 // A channel of the top level: who writes it, who reads it.

@@ -1,0 +1,40 @@
+// scalempa netlist CONFIG [--dot FILE] [--set key.path=value ...]: prints the design the config
+// builds, without simulating it; --dot also writes it as a Graphviz block diagram.
+#include <iostream>
+
+#include "models/util/input_error.h"
+#include "models/util/number_text.h"
+#include "models/util/output_files.h"
+#include "top/cli/args.h"
+#include "top/cli/checked_run.h"
+#include "top/cli/commands.h"
+#include "top/report/netlist_dot.h"
+#include "top/report/netlist_text.h"
+#include "top/sim/design_description.h"
+
+namespace scalempa {
+
+int cmd_netlist(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"--dot"}, {});
+  if (args.positional().size() != 1) throw InputError("netlist: expects one config file");
+  Overrides overrides;
+  for (const auto& s : args.sets()) add_override(overrides, s);
+  // check-config's path: what it rejects, this rejects, with the same line.
+  const RunConfig config = load_checked_config(args.positional()[0], overrides);
+  OutputFiles outputs;
+  if (args.has("--dot")) outputs.reserve(args.get("--dot"));
+  const Workload workload = load_checked_workload(config, "");
+  const DesignDescription d = describe_design(config, workload);
+  const ArchitectureConfig& a = config.architecture;
+  const std::string title = args.positional()[0] + ": architecture " + a.name + " for robot " +
+                            config.robot.name + ", " + number_text(a.clock_mhz) +
+                            " MHz, parallelism " + std::to_string(a.parallelism);
+  const std::string text = netlist_text(title, d, evaluate_area(d.design, a.tech));
+  if (args.has("--dot")) outputs.write(args.get("--dot"), netlist_dot(d));
+  // The file first: a failed rename then leaves stdout empty, as for any other bad input.
+  outputs.commit();
+  std::cout << text;
+  return 0;
+}
+
+}  // namespace scalempa
