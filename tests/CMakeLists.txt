@@ -7,6 +7,11 @@ target_link_libraries(model_tests PRIVATE scalempa_models fcl GTest::gtest_main)
 target_compile_definitions(model_tests PRIVATE
   SCALEMPA_BINARY="$<TARGET_FILE:scalempa>" SCALEMPA_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(model_tests scalempa)
+# Graphviz's dot renders `scalempa netlist --dot` in netlist_cli_test (skipped if not found);
+# scripts/check_packages.sh checks that it comes from scripts/packages.txt, as the build's tools.
+find_program(DOT_EXECUTABLE dot)
+target_compile_definitions(model_tests PRIVATE
+  SCALEMPA_DOT="$<$<BOOL:${DOT_EXECUTABLE}>:${DOT_EXECUTABLE}>")
 
 include(GoogleTest)
 
@@ -20,7 +25,7 @@ include(GoogleTest)
 set(SANITIZE_MODEL_EXCLUDED
   "Robots/GridPlannerPaths.*/viperx300:Robots/GridPlannerPaths.*/rozum:Robots/GridPlannerPaths.*/baxter:Refine/DronePlanningRuns.*/1")
 set(SANITIZE_SIM
-  "SimTest.LoopOfDepthOneFifosDeadlocksAndIsReported:SimTest.SameLoopWithDepthTwoFinishes:SimTest.RealDesignFinishesWithoutDeadlock:SimTest.BruteNeighborSearchDoesNotUseTheNodeGridMemory:SimTest.SameConfigAndSeedGiveIdenticalRunReports:SimTest.VcdHoldsTheTracedSignals:SimTest.TraceHoldsEveryModuleAndAWindowKeepsOnlyItsBatches:SimTest.HalvingSatResourcesFillsTheCheckPointQueueWhenSatBound:SimTest.SmallerNodeGridMemoryRaisesProbeDepthAndCycles:SimTest.BackpressureChangesCyclesNotThePlan:AllRobots/EquivalenceTest.*/drone_*:AllRobots/EquivalenceTest.*/drone80_*:AllRobots/EquivalenceTest.*/rozum_default")
+  "SimTest.LoopOfDepthOneFifosDeadlocksAndIsReported:SimTest.SameLoopWithDepthTwoFinishes:SimTest.RealDesignFinishesWithoutDeadlock:SimTest.BruteNeighborSearchDoesNotUseTheNodeGridMemory:SimTest.SameConfigAndSeedGiveIdenticalRunReports:SimTest.VcdHoldsTheTracedSignals:SimTest.TraceHoldsEveryModuleAndAWindowKeepsOnlyItsBatches:SimTest.HalvingSatResourcesFillsTheCheckPointQueueWhenSatBound:SimTest.SmallerNodeGridMemoryRaisesProbeDepthAndCycles:SimTest.BackpressureChangesCyclesNotThePlan:AllRobots/EquivalenceTest.*/drone_*:AllRobots/EquivalenceTest.*/drone80_*:AllRobots/EquivalenceTest.*/rozum_default:MemoryPortsTest.EachMemoryTakesItsPortsAndLatencyFromItsSection:MemoryPortsTest.ReadsAndWritesAreCountedPerBank:MemoryPortsTest.OutOfRangeBankOrNegativeCountIsAnAddressError:MemoryPortsTest.TransactionWithoutExtensionIsOneAccessToBankZero:LatencyAndPorts/MemoryPortTimingTest.BurstIssuesOnePerCycleWhateverThePorts/*:LatencyAndPorts/MemoryPortTimingTest.DependentChainIssuesEachAccessWhenThePreviousReturns/*:LatencyAndPorts/MemoryPortTimingTest.SecondBurstOfTheSameCycleQueuesBehindTheWholeFirstBurst/*:LatencyAndPorts/MemoryPortTimingTest.BurstBehindAChainWaitsForTheChainsHighWaterMark/*:LatencyAndPorts/MemoryPortTimingTest.RequestAfterThePortsFreeUpDoesNotWait/*:MemoryContentsTest.ExplorationTreeMemoryHoldsTheKernelsTree:MemoryContentsTest.ObstacleObbMemoryHoldsTheTasksObstacles:MemoryContentsTest.ObstacleHashGridMemoryHoldsTheGridOfTheTasksObstacles:MemoryContentsTest.ObstacleHashGridMemoryTooSmallEndsTheTaskMemoryFull:MemoryContentsTest.MultiresHashGridMemoryIsAGridIndexOverTheKernelsTree:MemoryInventoryTest.BanksAreSizedByTheirConfigSectionAndMaxDof:MemoryInventoryTest.OnlyTheDofWideWordsGrowWithMaxDof:MemoryInventoryTest.EachMemoryIsReportedUnderItsDocumentedModule")
 if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.22)
   gtest_discover_tests(model_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*-${SANITIZE_MODEL_EXCLUDED}"
     PROPERTIES LABELS sanitize)
