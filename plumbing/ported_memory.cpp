@@ -1,6 +1,8 @@
 #include "plumbing/ported_memory.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace scalempa {
 
@@ -68,6 +70,12 @@ std::int64_t MemoryLink::access(const Clock& clock, int bank, int count, bool de
   const std::int64_t t0 = clock.now();
   socket->b_transport(trans, delay);
   trans.clear_extension(&ext);
+  // A refused access is a wiring error of the design (a bank the memory does not have), not
+  // something to simulate past.
+  if (!trans.is_response_ok()) {
+    throw std::logic_error(std::string(socket.name()) + ": access to bank " +
+                           std::to_string(bank) + " refused: " + trans.get_response_string());
+  }
   sc_core::wait(delay);
   return clock.now() - t0;
 }
