@@ -1,6 +1,8 @@
-// The power and area model (models/power) on hand-made activity counts: area follows the
-// architecture config, energy follows the counts, the parts add up, SRAM rows interpolate and
-// anything outside the table is an error; the technology table loads like any config.
+// The power and area model (models/power) on hand-built designs and hand-made counts: energy is
+// the given operations, accesses and pushes times the table's figures, the parts add up, SRAM rows
+// interpolate and anything outside the table is an error; the technology table loads like any
+// config. What the elaborated design is built of (and its area) is tested with the SystemC model,
+// in tests/sim/power_test.cpp: the inventories are the modules' own.
 #include <unistd.h>
 
 #include <filesystem>
@@ -32,213 +34,131 @@ const TechTable& tech() {
   return t;
 }
 
-AreaResult area_of(const ArchitectureConfig& a, const PlannerConfig& p = {}) {
-  return evaluate_area(build_design(a, p), tech());
+// A datapath with one of every primitive and a FIFO, and a memory of one 8 KB x 64-bit bank (a
+// row of the shipped table: one macro), so every figure below is a product of table entries.
+Design small_design() {
+  Design d;
+  d.dof = 7;
+  ModuleDesign datapath{"datapath", "one of everything", {}, {}, {}};
+  datapath.parts = {{"multipliers", Primitive::kMultiplier, 10},
+                    {"adders", Primitive::kAdder, 20},
+                    {"comparators", Primitive::kComparator, 5},
+                    {"registers", Primitive::kRegisterBit, 100},
+                    {"lfsrs", Primitive::kLfsr, 3}};
+  datapath.fifos = {{"queue", 4, 32}};
+  add_to_design(d, datapath);
+  ModuleDesign memory{"memory", "", {}, {}, {}};
+  memory.banks = {{"memory", "words", 1024, 64, "memory.words"}};
+  add_to_design(d, memory);
+  return d;
 }
 
-double module_area(const ArchitectureConfig& a, const PlannerConfig& p, const std::string& module) {
-  return area_of(a, p).module(module).area_um2;
+TEST(PowerModel, AreaIsInstancesTimesTheTableAndPartsAddUp) {
+  const TechTable& t = tech();
+  const AreaResult a = evaluate_area(small_design(), t);
+  ASSERT_EQ(a.modules.size(), 2u);
+  const ModuleArea& dp = a.module("datapath");
+  const double logic = 10 * t.multiplier16.area_um2 + 20 * t.adder16.area_um2 +
+                       5 * t.comparator16.area_um2 + 100 * t.register_bit.area_um2 +
+                       3 * t.lfsr16.area_um2;
+  const double fifo = 4 * 32 * t.fifo_bit.area_um2;
+  EXPECT_NEAR(dp.area_um2, logic + fifo, 1e-9 * dp.area_um2);
+  EXPECT_NEAR(dp.fifo_um2, fifo, 1e-9 * fifo);
+  EXPECT_EQ(dp.buffer_um2, 0);
+  EXPECT_EQ(dp.multipliers, 10);
+  EXPECT_EQ(dp.adders, 20);
+  EXPECT_EQ(dp.comparators, 5);
+  const ModuleArea& mem = a.module("memory");
+  ASSERT_EQ(mem.banks.size(), 1u);
+  const SramFigures row = sram_figures(t, 8, 64);
+  EXPECT_EQ(mem.banks[0].columns * mem.banks[0].rows, 1);
+  EXPECT_DOUBLE_EQ(mem.area_um2, row.area_um2);
+  EXPECT_DOUBLE_EQ(mem.sram_kb, 8);
+  EXPECT_EQ(mem.clock_pj_per_cycle, 0);  // SRAM has no clocked bits
+  EXPECT_NEAR(a.area_um2, dp.area_um2 + mem.area_um2, 1e-9 * a.area_um2);
+  EXPECT_NEAR(a.leakage_uw, dp.leakage_uw + mem.leakage_uw, 1e-9 * a.leakage_uw);
+  // Parts reported under one name are one module: the datapath's second half joins the first.
+  Design merged = small_design();
+  add_to_design(merged, {"datapath", "more", {{"more adders", Primitive::kAdder, 7}}, {}, {}});
+  const AreaResult m = evaluate_area(merged, t);
+  ASSERT_EQ(m.modules.size(), 2u);
+  EXPECT_EQ(m.module("datapath").adders, 27);
+  EXPECT_EQ(m.module("datapath").note, "one of everything; more");
 }
 
-// Activity of a run of `cycles` cycles with every compute action, FIFO and memory bank busy.
-RunActivity busy_activity(const AreaResult& area, std::int64_t cycles, std::int64_t k) {
+TEST(PowerModel, EnergyFollowsTheCounts) {
+  const TechTable& t = tech();
+  const AreaResult a = evaluate_area(small_design(), t);
   RunActivity r;
-  r.cycles = cycles;
+  r.cycles = 100000;
   r.clock_mhz = 500;
-  r.robot_dof = 7;
-  r.node_grid_levels = 3;
-  ActivityCounts& c = r.actions;
-  c.sampling = {2 * k, k};
-  c.neighbor_search = {50 * k, k, 5 * k, k, 3 * k, k};
-  c.collision_check = {10 * k, 3360 * k, 70 * k, 70 * k, 200 * k, 30 * k, 20 * k};
-  c.tree_refinement = {20 * k, 60 * k, k};
-  for (const ModuleArea& m : area.modules) {
-    for (const FifoPart& f : m.fifos)
-      r.fifos.push_back({"scalempa." + m.name + "." + f.name, 7 * k, 7 * k});
-    for (const BankArea& b : m.banks)
-      r.banks.push_back({"scalempa." + b.bank.memory, b.bank.bank, 11 * k, 3 * k});
-  }
-  return r;
-}
-
-TEST(PowerModel, AreaGrowsWithLanesUnitsAndMemorySizes) {
-  const ArchitectureConfig base;
-  const PlannerConfig p;
-  const AreaResult a0 = area_of(base, p);
-  {
-    ArchitectureConfig a = base;
-    a.neighbor_search.lanes = 4;
-    EXPECT_GT(module_area(a, p, "neighbor_search"), a0.module("neighbor_search").area_um2);
-    EXPECT_GT(area_of(a, p).multipliers, a0.multipliers);
-  }
-  {
-    ArchitectureConfig a = base;
-    a.collision_check.units = 3;
-    EXPECT_GT(module_area(a, p, "collision_check"), a0.module("collision_check").area_um2);
-    a = base;
-    a.collision_check.sat_multipliers = 117;
-    EXPECT_GT(module_area(a, p, "collision_check"), a0.module("collision_check").area_um2);
-    EXPECT_GT(area_of(a, p).adders, a0.adders);  // the SAT adders follow its multipliers
-    a = base;
-    a.fifos.cc_check_points = 64;
-    EXPECT_GT(module_area(a, p, "collision_check"), a0.module("collision_check").area_um2);
-  }
-  {
-    ArchitectureConfig a = base;
-    a.memories.exploration_tree.nodes = 8192;
-    EXPECT_GT(module_area(a, p, "tree_refinement"), a0.module("tree_refinement").area_um2);
-    EXPECT_DOUBLE_EQ(area_of(a, p).sram_kb, a0.sram_kb + 4096.0 * (7 * 16 + 64) / 8 / 1024);
-    a = base;
-    a.memories.obstacle_obb.entries = 512;
-    EXPECT_GT(module_area(a, p, "obstacle_obb_memory"), a0.module("obstacle_obb_memory").area_um2);
-  }
-  {
-    PlannerConfig q = p;
-    q.node_grid.entries = 2048;
-    EXPECT_GT(module_area(base, q, "multires_hash_grid_memory"),
-              a0.module("multires_hash_grid_memory").area_um2);
-    q = p;
-    q.node_grid.levels = 4;
-    EXPECT_GT(module_area(base, q, "multires_hash_grid_memory"),
-              a0.module("multires_hash_grid_memory").area_um2);
-    q = p;
-    q.obstacle_grid.entries = 8192;
-    EXPECT_GT(module_area(base, q, "obstacle_hash_grid_memory"),
-              a0.module("obstacle_hash_grid_memory").area_um2);
-    q = p;
-    q.samples_per_batch = 4;  // a larger batch buffer
-    EXPECT_GT(module_area(base, q, "tree_refinement"), a0.module("tree_refinement").area_um2);
-    EXPECT_EQ(module_area(base, q, "sampling"), a0.module("sampling").area_um2);
-  }
-  {
-    ArchitectureConfig a = base;
-    a.sampling.lfsr_lanes = 4;  // more LFSR lanes
-    EXPECT_GT(evaluate_area(build_design(a, p), tech()).module("sampling").area_um2,
-              a0.module("sampling").area_um2);
-  }
-  {
-    // Wider configurations take wider datapaths and memory words.
-    ArchitectureConfig a = base;
-    a.max_dof = 3;
-    const AreaResult small = area_of(a, p);
-    EXPECT_LT(small.area_um2, a0.area_um2);
-    EXPECT_LT(small.sram_kb, a0.sram_kb);
-  }
-}
-
-TEST(PowerModel, TheDefaultDesignCountsItsResources) {
-  const AreaResult a = area_of(ArchitectureConfig{}, PlannerConfig{});
-  // Per lane 8 distance, 9 steering and 14 cell-address multipliers, plus the level select; per
-  // collision-check unit 2 x 78 SAT, 48 kinematics and 15 cell-generation multipliers.
-  EXPECT_EQ(a.multipliers, 2 * (8 + 9 + 14) + 1 + 2 * (156 + 48 + 15));
-  // The paper's 486 multipliers and 562 16-bit adders (we count comparators apart) within 10%.
-  EXPECT_NEAR(static_cast<double>(a.multipliers), 486, 48.6);
-  EXPECT_NEAR(static_cast<double>(a.adders + a.comparators), 562, 56.2);
-  // SRAM: node grid 3 x 1024 x 400 bits + 1024 x 272, obstacle grid 4096 x 144 + 512 x 80, tree
-  // 4096 x 176, OBBs 256 x 240.
-  EXPECT_DOUBLE_EQ(a.sram_kb, 150 + 34 + 72 + 5 + 88 + 7.5);
-}
-
-TEST(PowerModel, ThePaperSizedDesignLandsOnThePaper) {
-  // The calibration point (configs/tech/28nm.yaml): the default design with the memories cut to
-  // the paper's 202 KB. Area is the paper's 0.88 mm^2 within 10%, SRAM 202 KB within 10%.
-  PlannerConfig p;
-  p.node_grid.entries = 512;
-  p.node_grid.linked_chunks = 512;
-  p.obstacle_grid.entries = 512;
-  p.obstacle_grid.linked_chunks = 128;
-  const AreaResult a = area_of(ArchitectureConfig{}, p);
-  EXPECT_NEAR(a.area_um2 * 1e-6, 0.88, 0.088);
-  EXPECT_NEAR(a.sram_kb, 202, 20.2);
-  EXPECT_NEAR(a.compute_um2 / a.area_um2, 0.3309, 0.05);
-}
-
-TEST(PowerModel, PartsAddUpToTheTotals) {
-  const AreaResult a = area_of(ArchitectureConfig{});
-  double area = 0, shares = 0, leakage = 0;
-  for (const ModuleArea& m : a.modules) {
-    double parts = 0;
-    for (const PartArea& p : m.parts) parts += p.area_um2;
-    for (const BankArea& b : m.banks) parts += b.area_um2;
-    EXPECT_NEAR(parts, m.area_um2, 1e-6 * m.area_um2) << m.name;
-    EXPECT_NEAR(m.compute_um2 + m.buffer_um2, m.area_um2, 1e-6 * m.area_um2) << m.name;
-    area += m.area_um2;
-    leakage += m.leakage_uw;
-    shares += m.area_um2 / a.area_um2;
-  }
-  EXPECT_NEAR(area, a.area_um2, 1e-6 * a.area_um2);
-  EXPECT_NEAR(leakage, a.leakage_uw, 1e-6 * a.leakage_uw);
-  EXPECT_NEAR(shares, 1.0, 1e-12);
-  ASSERT_EQ(a.modules.size(), power_module_names().size());
-  for (std::size_t i = 0; i < a.modules.size(); ++i)
-    EXPECT_EQ(a.modules[i].name, power_module_names()[i]);
-  // The Exploration Tree Memory is Tree Refinement's.
-  ASSERT_EQ(a.module("tree_refinement").banks.size(), 1u);
-  EXPECT_EQ(a.module("tree_refinement").banks[0].bank.memory, "exploration_tree_memory");
-
-  const EnergyResult e = evaluate_energy(a, tech(), busy_activity(a, 100000, 1000));
-  double dynamic = 0, clock = 0, leak = 0;
-  for (const ModuleEnergy& m : e.modules) {
-    dynamic += m.dynamic_pj;
-    clock += m.clock_pj;
-    leak += m.leakage_pj;
-    EXPECT_GT(m.total_pj(), 0) << m.name;
-  }
-  EXPECT_NEAR(dynamic, e.dynamic_pj, 1e-9 * e.dynamic_pj);
-  EXPECT_NEAR(clock, e.clock_pj, 1e-9 * e.clock_pj);
-  EXPECT_NEAR(leak, e.leakage_pj, 1e-9 * e.leakage_pj);
-  EXPECT_NEAR(e.total_pj(), e.dynamic_pj + e.clock_pj + e.leakage_pj, 1e-9 * e.total_pj());
-  EXPECT_GT(e.dynamic_pj, 0);
-  // Power is energy over the simulated time.
+  OperationCounts& o = r.operations["datapath"];
+  o.multiplies = 3;
+  o.additions = 4;
+  o.comparisons = 5;
+  o.register_bits_written = 6;
+  o.buffer_bits_written = 7;
+  o.buffer_bits_read = 8;
+  o.lfsr_steps = 9;
+  r.fifos = {{"scalempa.datapath.queue", 2, 1}};
+  r.banks = {{"scalempa.memory", "words", 11, 3}};
+  const EnergyResult e = evaluate_energy(a, t, r);
+  const ModuleEnergy& dp = e.module("datapath");
+  const double ops = 3 * t.multiplier16.energy_pj + 4 * t.adder16.energy_pj +
+                     5 * t.comparator16.energy_pj + 6 * t.register_bit.write_pj +
+                     7 * t.fifo_bit.write_pj + 8 * t.fifo_bit.read_pj + 9 * t.lfsr16.write_pj;
+  const double pushes = 32 * (2 * t.fifo_bit.write_pj + 1 * t.fifo_bit.read_pj);
+  EXPECT_NEAR(dp.dynamic_pj, ops + pushes, 1e-9 * dp.dynamic_pj);
+  EXPECT_EQ(dp.operations.multiplies, 3);
+  EXPECT_EQ(dp.operations.fifo_pushes, 2);
+  EXPECT_EQ(dp.operations.fifo_pops, 1);
+  const ModuleEnergy& mem = e.module("memory");
+  const BankArea& bank = a.module("memory").banks[0];
+  EXPECT_NEAR(mem.dynamic_pj, 11 * bank.read_pj + 3 * bank.write_pj, 1e-9 * mem.dynamic_pj);
+  EXPECT_EQ(mem.operations.sram_reads, 11);
+  EXPECT_EQ(mem.operations.sram_writes, 3);
+  // Clock: every sequential bit every cycle; leakage over the simulated time (0.2 ms).
   EXPECT_DOUBLE_EQ(e.seconds, 100000 / 500e6);
-  EXPECT_NEAR(e.power_mw(), e.total_pj() * 1e-12 / e.seconds * 1e3, 1e-9);
-}
-
-TEST(PowerModel, NoActivityLeavesOnlyLeakageAndTheClock) {
-  const AreaResult a = area_of(ArchitectureConfig{});
-  RunActivity idle = busy_activity(a, 500000, 0);  // every count zero, 1 ms of simulated time
-  const EnergyResult e = evaluate_energy(a, tech(), idle);
-  EXPECT_EQ(e.dynamic_pj, 0);
-  EXPECT_NEAR(e.leakage_pj, a.leakage_uw * 1e-6 * 1e-3 * 1e12, 1e-9 * e.leakage_pj);
-  EXPECT_NEAR(e.clock_pj, a.clock_pj_per_cycle * 500000, 1e-9 * e.clock_pj);
-  for (const ModuleEnergy& m : e.modules) EXPECT_EQ(m.dynamic_pj, 0) << m.name;
-  // The SRAM memories have no clocked bits: only their leakage.
-  EXPECT_EQ(e.module("multires_hash_grid_memory").clock_pj, 0);
-  EXPECT_GT(e.module("multires_hash_grid_memory").leakage_pj, 0);
-  // And no time, no energy.
+  EXPECT_NEAR(e.clock_pj, a.clock_pj_per_cycle * 100000, 1e-9 * e.clock_pj);
+  EXPECT_NEAR(e.leakage_pj, a.leakage_uw * 1e-6 * e.seconds * 1e12, 1e-9 * e.leakage_pj);
+  EXPECT_EQ(mem.clock_pj, 0);
+  // Linear: twice the counts, twice the dynamic energy; the clock and leakage do not move.
+  RunActivity twice = r;
+  twice.operations["datapath"].add(o);
+  twice.fifos[0].pushes *= 2;
+  twice.fifos[0].pops *= 2;
+  twice.banks[0].reads *= 2;
+  twice.banks[0].writes *= 2;
+  const EnergyResult e2 = evaluate_energy(a, t, twice);
+  EXPECT_NEAR(e2.dynamic_pj, 2 * e.dynamic_pj, 1e-9 * e2.dynamic_pj);
+  EXPECT_EQ(e2.clock_pj, e.clock_pj);
+  EXPECT_EQ(e2.leakage_pj, e.leakage_pj);
+  // No counts: leakage and clock alone; no time: nothing.
+  RunActivity idle;
+  idle.cycles = 100000;
+  idle.clock_mhz = 500;
+  const EnergyResult e0 = evaluate_energy(a, t, idle);
+  EXPECT_EQ(e0.dynamic_pj, 0);
+  EXPECT_EQ(e0.clock_pj, e.clock_pj);
+  EXPECT_EQ(e0.leakage_pj, e.leakage_pj);
   idle.cycles = 0;
-  EXPECT_EQ(evaluate_energy(a, tech(), idle).total_pj(), 0);
-}
-
-TEST(PowerModel, TheSameCountsGiveTheSameEnergy) {
-  const AreaResult a = area_of(ArchitectureConfig{});
-  const RunActivity r = busy_activity(a, 200000, 500);
-  const EnergyResult e1 = evaluate_energy(a, tech(), r);
-  const EnergyResult e2 = evaluate_energy(area_of(ArchitectureConfig{}), shipped_tech(), r);
-  EXPECT_EQ(e1.total_pj(), e2.total_pj());
-  EXPECT_EQ(power_json(e1, 5).dump(), power_json(e2, 5).dump());
-  // Dynamic energy is linear in the counts; leakage and clock follow the time alone.
-  const EnergyResult e3 = evaluate_energy(a, tech(), busy_activity(a, 200000, 1000));
-  EXPECT_NEAR(e3.dynamic_pj, 2 * e1.dynamic_pj, 1e-9 * e3.dynamic_pj);
-  EXPECT_EQ(e3.leakage_pj, e1.leakage_pj);
-  EXPECT_EQ(e3.clock_pj, e1.clock_pj);
-  // A SAT test costs its 117 multiplies, 96 additions and 15 comparisons.
-  RunActivity one = busy_activity(a, 0, 0);
-  one.actions.collision_check.sat_tests = 1;
-  const EnergyResult single = evaluate_energy(a, tech(), one);  // kept: `o` refers into it
-  const OperationCounts& o = single.module("collision_check").operations;
-  EXPECT_EQ(o.multiplies, 117);
-  EXPECT_EQ(o.additions, 96);
-  EXPECT_EQ(o.comparisons, 15);
+  EXPECT_EQ(evaluate_energy(a, t, idle).total_pj(), 0);
 }
 
 TEST(PowerModel, ActivityOutsideTheDesignIsAnError) {
-  const AreaResult a = area_of(ArchitectureConfig{});
-  RunActivity r = busy_activity(a, 1000, 1);
-  r.fifos.push_back({"scalempa.nowhere", 1, 1});
+  // The timed model and the power model disagree about the hardware: a logic error, not a
+  // silently dropped count.
+  const AreaResult a = evaluate_area(small_design(), tech());
+  RunActivity r;
+  r.cycles = 1000;
+  r.clock_mhz = 500;
+  r.operations["nowhere"].multiplies = 1;
   EXPECT_THROW(evaluate_energy(a, tech(), r), std::logic_error);
-  r = busy_activity(a, 1000, 1);
-  r.banks.push_back({"scalempa.obstacle_obb_memory", "spare", 1, 0});
+  r.operations.clear();
+  r.fifos = {{"scalempa.nowhere", 1, 1}};
+  EXPECT_THROW(evaluate_energy(a, tech(), r), std::logic_error);
+  r.fifos.clear();
+  r.banks = {{"scalempa.memory", "spare", 1, 0}};
   EXPECT_THROW(evaluate_energy(a, tech(), r), std::logic_error);
 }
 
@@ -280,14 +200,17 @@ TEST(PowerModel, SramRowsInterpolateAndAnythingOutsideIsAnError) {
   gap.sram.pop_back();  // 64 bits: only 1 KB left
   EXPECT_THROW(sram_figures(gap, 2, 48), InputError);
   EXPECT_NO_THROW(sram_figures(gap, 2, 32));
-  // A memory whose macros fall outside the table says which memory it is.
-  PlannerConfig tiny;
-  tiny.obstacle_grid.entries = 2;
+  // A bank whose macros fall outside the table says which memory it is and blames the key that
+  // sizes it (the config's own error is checked in tests/sim/power_test.cpp).
+  Design tiny;
+  tiny.dof = 7;
+  add_to_design(tiny, {"grid_memory", "", {}, {}, {{"grid_memory", "grid", 2, 80, "a.b.entries"}}});
   try {
-    area_of(ArchitectureConfig{}, tiny);
-    ADD_FAILURE() << "a 2-entry obstacle grid is below the table's smallest macro";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("obstacle_hash_grid_memory"), std::string::npos)
+    evaluate_area(tiny, tech());
+    ADD_FAILURE() << "a 2-word bank is below the table's smallest macro";
+  } catch (const KeyError& e) {
+    EXPECT_EQ(e.key(), "a.b.entries");
+    EXPECT_NE(e.problem().find("grid_memory (grid: 2 words of 80 bits)"), std::string::npos)
         << e.what();
   }
 }
