@@ -68,6 +68,8 @@ std::string netlist_dot(const DesignDescription& d) {
   for (const PartInfo& p : d.parts) {
     for (const std::string& m : p.memories)
       o << "  " << quoted(p.name) << " -> " << quoted(m) << " [style=dashed];\n";
+    for (const std::string& m : p.services)
+      o << "  " << quoted(p.name) << " -> " << quoted(m) << " [style=dotted, label=\"calls\"];\n";
   }
   o << "}\n";
   return o.str();

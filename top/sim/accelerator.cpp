@@ -72,6 +72,11 @@ void Accelerator::build_channels() {
   refinement_->cc_responses(*responses);
   refinement_->engine(*engine_);
 
+  for (PartInfo& p : parts_info_) {
+    if (p.name == "neighbor_search" || p.name == "tree_refinement")
+      p.services.push_back("grid_search_engine");
+  }
+
   // A channel's bits are its reader's input buffer. Widths: what the hardware passes (a job and
   // x_rand; an extension, message or response by its batch-buffer ID; a motion's two ends).
   channels_ = {{"batch_go", 1, kWord, {"tree_refinement"}, "sampling"},

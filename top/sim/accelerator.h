@@ -44,6 +44,7 @@ struct PartInfo {
   std::string variant;  // the variant built (memories: empty)
   ModuleDesign inventory;
   std::vector<std::string> memories;  // the memories its links are bound to, in link order
+  std::vector<std::string> services;  // the modules whose service ports it calls (the engine)
 };
 
 // A channel of the top level: who writes it, who reads it.

@@ -47,6 +47,13 @@ std::vector<std::string> VariantFamily<FamilyIf>::names() const {
   return out;
 }
 
+// Every family's members, for callers outside this file (tests adding or listing variants).
+template class VariantFamily<SamplingIf>;
+template class VariantFamily<NeighborSearchIf>;
+template class VariantFamily<GridEngineIf>;
+template class VariantFamily<CollisionCheckIf>;
+template class VariantFamily<TreeRefinementIf>;
+
 namespace {
 
 // Calls f(family) on the family named `name`.
