@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "models/config/moved_keys.h"
 #include "models/util/input_error.h"
 
 namespace scalempa {
@@ -326,7 +327,7 @@ void YamlLoader::check_unknown_keys(const Frame& f) const {
     std::string known;
     for (const auto& s : f.seen) known += (known.empty() ? "" : ", ") + s;
     const std::string path = f.path.empty() ? k : f.path + "." + k;
-    fail(it->first, f.file, path, "unknown key (known here: " + known + ")");
+    fail(it->first, f.file, path, "unknown key (known here: " + known + ")" + moved_key_hint(path));
   }
 }
 
@@ -387,7 +388,7 @@ void YamlLoader::finish() {
   if (!overrides_) return;
   for (const auto& [k, v] : *overrides_) {
     if (std::find(used_overrides_.begin(), used_overrides_.end(), k) == used_overrides_.end()) {
-      throw InputError("--set " + k + "=" + v + ": " + k + ": unknown key");
+      throw InputError("--set " + k + "=" + v + ": " + k + ": unknown key" + moved_key_hint(k));
     }
   }
 }

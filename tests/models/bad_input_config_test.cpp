@@ -55,6 +55,28 @@ TEST_F(BadInput, CheckConfigRejectsAnUnknownCollisionVariant) {
   EXPECT_EQ(by_run.err, r.err) << "run and check-config disagree";
 }
 
+TEST_F(BadInput, AMovedKeyNamesWhereItMoved) {
+  // The hash-grid memories' sizes moved from planner.* to their memory's section: a config from
+  // before says where, by --set and in a file alike.
+  const std::string set = "planner.node_grid.entries=512";
+  expect_rejected({"check-config", config("drone"), "--set", set},
+                  {"planner.node_grid.entries: unknown key",
+                   "moved to architecture.memories.multires_hash_grid.entries"});
+  const std::string file = dir_->write("old.yaml",
+                                       "robot: drone\n"
+                                       "architecture:\n"
+                                       "  memories:\n"
+                                       "    obstacle_grid: {ports: 1}\n");
+  expect_rejected({"check-config", file},
+                  {"old.yaml:4", "architecture.memories.obstacle_grid",
+                   "moved to architecture.memories.obstacle_hash_grid"},
+                  {"old.yaml"});
+  // A key of the same section that did not move gets no hint.
+  const ProcResult r = expect_rejected(
+      {"check-config", config("drone"), "--set", "planner.node_grid.nosuch=1"}, {}, {"old.yaml"});
+  EXPECT_EQ(r.err.find("moved"), std::string::npos) << r.err;
+}
+
 TEST_F(BadInput, AReferenceNameTooLongForAFileName) {
   // Found by the fuzz test: "internal error: filesystem error: status: File name too long", exit 3.
   const std::string name(300, 'x');
