@@ -28,6 +28,16 @@ ModuleDesign SamplingModule::inventory() const {
   return m;
 }
 
+std::int64_t SamplingModule::batch_cycles(std::int64_t n) const {
+  // One cycle per sample on each LFSR lane, then the filter: each pair needs a cell compare and
+  // a D-dimensional distance, filter_comparators of them per cycle.
+  const std::int64_t lanes = ctx_.arch.sampling.lfsr_lanes;
+  const std::int64_t pairs = n * (n - 1) / 2;
+  const int width = ctx_.arch.sampling.filter_comparators;
+  return std::max<std::int64_t>(1, (n + lanes - 1) / lanes) +
+         (pairs * ctx_.robot.dof() + width - 1) / width;
+}
+
 void SamplingModule::run() {
   for (;;) {
     go->read();
@@ -35,16 +45,10 @@ void SamplingModule::run() {
     const std::int64_t start = ctx_.clock.now();
     int drawn = 0;
     std::vector<Candidate> batch = t.kernel.draw_batch(&drawn);
-    // One cycle per sample on each LFSR lane, then the filter: each pair needs a cell compare and
-    // a D-dimensional distance, filter_comparators of them per cycle.
     const std::int64_t n = drawn;
-    const std::int64_t lanes = ctx_.arch.sampling.lfsr_lanes;
-    const std::int64_t pairs = n * (n - 1) / 2;
-    const int width = ctx_.arch.sampling.filter_comparators;
     actions_.count(sample_, n);
-    actions_.count(filter_pair_, pairs);
-    unit_->work(ctx_.clock, std::max<std::int64_t>(1, (n + lanes - 1) / lanes) +
-                                (pairs * ctx_.robot.dof() + width - 1) / width);
+    actions_.count(filter_pair_, n * (n - 1) / 2);
+    unit_->work(ctx_.clock, batch_cycles(n));
     ctx_.trace.record("sampling", "lfsr+filter", "batch", start, ctx_.clock.now());
     RefineMessage header;
     header.kind = RefineMessage::kBatch;

@@ -14,6 +14,11 @@ class SamplingModule : public SamplingIf {
 
   ModuleDesign inventory() const override;
 
+ protected:
+  // Cycles to draw and filter a batch of `drawn` samples (a variant with other lanes or another
+  // filter overrides this and its inventory).
+  virtual std::int64_t batch_cycles(std::int64_t drawn) const;
+
  private:
   void run();
 
