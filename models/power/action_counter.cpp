@@ -22,14 +22,6 @@ ActionCounter::Id ActionCounter::declare(std::string name, const OperationCounts
   return actions_.size() - 1;
 }
 
-std::int64_t ActionCounter::count_of(const std::string& name) const {
-  std::int64_t n = 0;
-  for (const Action& a : actions_) {
-    if (a.name == name) n += a.count;
-  }
-  return n;
-}
-
 OperationCounts ActionCounter::operations() const {
   OperationCounts o;
   for (const Action& a : actions_) o.add(a.cost, static_cast<double>(a.count));

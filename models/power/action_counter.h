@@ -28,7 +28,6 @@ class ActionCounter {
   Id declare(std::string name, const OperationCounts& cost);
   void count(Id action, std::int64_t n = 1) { actions_[action].count += n; }
 
-  std::int64_t count_of(const std::string& name) const;
   // Every action's count times its cost.
   OperationCounts operations() const;
   // {"action": count, ...} in declaration order.

@@ -6,15 +6,12 @@
 #include <stdexcept>
 
 #include "models/util/input_error.h"
+#include "models/util/integer_math.h"
 
 namespace scalempa {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::int64_t ceil_div(std::int64_t a, std::int64_t b) {
-  return (a + b - 1) / b;
-}
 
 std::string last_component(const std::string& name) {
   const auto dot = name.rfind('.');

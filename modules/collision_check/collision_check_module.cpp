@@ -5,6 +5,7 @@
 #include "models/grid/hash_grid.h"
 #include "models/planning/collision_checker.h"
 #include "models/power/datapath_widths.h"
+#include "models/util/integer_math.h"
 
 namespace scalempa {
 
@@ -56,7 +57,6 @@ ModuleDesign CollisionCheckModule::inventory() const {
   const std::int64_t U = cc.units;
   const std::int64_t S = cc.sat_units;
   const SatOpCount sat = sat_full_op_count();
-  const auto ceil_div = [](std::int64_t a, std::int64_t b) { return (a + b - 1) / b; };
   ModuleDesign m{"collision_check", "kinematics, SAT units", {}, {}, {}};
   // A SAT unit: sat_multipliers multipliers and the adders and comparators of the test in the
   // same proportion (models/geometry/sat.h: 117 multiplies, 96 additions, 15 comparisons).

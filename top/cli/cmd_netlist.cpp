@@ -29,7 +29,7 @@ int cmd_netlist(int argc, char** argv) {
   const std::string title = args.positional()[0] + ": architecture " + a.name + " for robot " +
                             config.robot.name + ", " + number_text(a.clock_mhz) +
                             " MHz, parallelism " + std::to_string(a.parallelism);
-  const std::string text = netlist_text(title, d, evaluate_area(d.design, a.tech));
+  const std::string text = netlist_text(title, d, d.area);
   if (args.has("--dot")) outputs.write(args.get("--dot"), netlist_dot(d));
   // The file first: a failed rename then leaves stdout empty, as for any other bad input.
   outputs.commit();

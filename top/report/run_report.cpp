@@ -21,7 +21,7 @@ double ms(std::int64_t cycles, double mhz) {
 void add_area_and_power(const RunConfig& config, const Workload& workload, const SimRunResult& sim,
                         Json& report) {
   const ArchitectureConfig& a = config.architecture;
-  const AreaResult area = evaluate_area(sim.design, a.tech);
+  const AreaResult& area = sim.area;
   RunActivity act;
   act.operations = sim.operations;
   for (const MemoryStats& m : sim.memories) {

@@ -30,11 +30,12 @@ Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
   engine_ = grid.make("grid_search_engine", ctx_);
   collision_ = collision.make("collision_check", ctx_);
   refinement_ = refinement.make("tree_refinement", ctx_);
-  parts_info_ = {{"sampling", "sampling", sampling.name, sampling_->inventory()},
-                 {"neighbor_search", "neighbor_search", search.name, search_->inventory()},
-                 {"grid_search_engine", "grid_engine", grid.name, engine_->inventory()},
-                 {"collision_check", "collision_check", collision.name, collision_->inventory()},
-                 {"tree_refinement", "tree_refinement", refinement.name, refinement_->inventory()}};
+  parts_info_ = {
+      {"sampling", "sampling", sampling.name, sampling_->inventory(), {}, {}},
+      {"neighbor_search", "neighbor_search", search.name, search_->inventory(), {}, {}},
+      {"grid_search_engine", "grid_engine", grid.name, engine_->inventory(), {}, {}},
+      {"collision_check", "collision_check", collision.name, collision_->inventory(), {}, {}},
+      {"tree_refinement", "tree_refinement", refinement.name, refinement_->inventory(), {}, {}}};
   build_channels();
   build_memories();
   for (const PartInfo& p : parts_info_) add_to_design(design_, p.inventory);
@@ -121,17 +122,16 @@ void Accelerator::build_memories() {
   // In the memories' own order, whichever order the links named them.
   for (const std::string& name : memory_names()) {
     const auto it = memories_.find(name);
-    if (it != memories_.end()) parts_info_.push_back({name, "memory", "", it->second->inventory()});
+    if (it == memories_.end()) continue;
+    built_memories_.push_back(it->second.get());
+    parts_info_.push_back({name, "memory", "", it->second->inventory(), {}, {}});
   }
 }
 
 std::vector<std::pair<std::string, HardwarePart*>> Accelerator::all_parts() const {
   // Memories first: a module's start_task may read what its memory built.
   std::vector<std::pair<std::string, HardwarePart*>> out;
-  for (const std::string& name : memory_names()) {
-    const auto it = memories_.find(name);
-    if (it != memories_.end()) out.emplace_back(name, it->second.get());
-  }
+  for (PortedMemory* m : built_memories_) out.emplace_back(m->basename(), m);
   // Tree Refinement last: its start_task starts the task.
   out.emplace_back("sampling", sampling_.get());
   out.emplace_back("neighbor_search", search_.get());
@@ -182,14 +182,11 @@ SimRunResult Accelerator::collect() const {
   r.actions = nlohmann::ordered_json::object();
   for (const auto& [name, p] : all_parts()) {
     r.operations[p->inventory().name].add(p->actions().operations());
-    if (!p->actions().to_json().empty()) r.actions[name] = p->actions().to_json();
+    const nlohmann::ordered_json actions = p->actions().to_json();
+    if (!actions.empty()) r.actions[name] = actions;
   }
-  for (const std::string& name : memory_names()) {
-    const auto it = memories_.find(name);
-    if (it == memories_.end()) continue;
-    const PortedMemory& m = *it->second;
-    r.memories.push_back({m.name(), m.ports(), m.latency(), m.banks(), m.queue_cycles()});
-  }
+  for (const PortedMemory* m : built_memories_)
+    r.memories.push_back({m->name(), m->ports(), m->latency(), m->banks(), m->queue_cycles()});
   return r;
 }
 
@@ -215,10 +212,11 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
   const VariantRegistry builtin = builtin_variants();
   const VariantRegistry& variants = options.variants ? *options.variants : builtin;
   std::unique_ptr<Accelerator> top;
+  AreaResult area;
   try {
     top = std::make_unique<Accelerator>("scalempa", config, workload, trace, variants);
     // The memories must be buildable from the table's macros before anything runs.
-    (void)evaluate_area(top->design(), config.architecture.tech);
+    area = evaluate_area(top->design(), config.architecture.tech);
   } catch (const KeyError& e) {
     throw config.origins.error(e.key(), e.problem());
   }
@@ -235,6 +233,7 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
   sc_core::sc_start();
   if (vcd) sc_core::sc_close_vcd_trace_file(vcd);
   SimRunResult r = top->collect();
+  r.area = std::move(area);
   if (!top->finished()) {
     r.deadlock = true;
     r.deadlock_report = "simulation stopped making progress at cycle " +

@@ -64,7 +64,8 @@ struct SimRunResult {
   std::vector<FifoStats> fifos;
   std::vector<UnitStats> units;
   std::vector<MemoryStats> memories;
-  Design design;                                      // what was built, for area
+  Design design;                                      // what was built
+  AreaResult area;                                    // its area under the config's table
   std::map<std::string, OperationCounts> operations;  // of every part's actions, per module
   nlohmann::ordered_json actions;                     // every part's action counts
   double wall_seconds = 0;
@@ -107,6 +108,7 @@ class Accelerator : public sc_core::sc_module {
   std::unique_ptr<CollisionCheckIf> collision_;
   std::unique_ptr<TreeRefinementIf> refinement_;
   std::map<std::string, std::unique_ptr<PortedMemory>> memories_;
+  std::vector<PortedMemory*> built_memories_;  // memories_ in memory_names() order
   std::vector<PartInfo> parts_info_;
   std::vector<ChannelInfo> channels_;
   Design design_;

@@ -17,7 +17,7 @@ DesignDescription describe_design(const RunConfig& config, const Workload& workl
     const SimRunResult r = top.collect();
     d.fifos = r.fifos;
     d.memories = r.memories;
-    (void)evaluate_area(d.design, config.architecture.tech);
+    d.area = evaluate_area(d.design, config.architecture.tech);
   } catch (const KeyError& e) {
     throw config.origins.error(e.key(), e.problem());
   }

@@ -16,6 +16,7 @@ struct DesignDescription {
   std::vector<FifoStats> fifos;  // name and depth of every FIFO, stage buffers included
   std::vector<MemoryStats> memories;
   Design design;
+  AreaResult area;  // under the config's technology table
 };
 
 // Throws the config's one-line error (InputError) for an unknown variant or a memory the
