@@ -8,12 +8,12 @@ namespace scalempa {
 
 PortedMemory::PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig& config,
                            const Clock& clock, std::vector<std::string> banks)
-    : sc_core::sc_module(name),
-      socket("socket"),
-      config_(config),
-      clock_(clock),
-      port_free_(static_cast<std::size_t>(config.ports), 0) {
-  for (auto& b : banks) banks_.push_back({std::move(b), 0, 0});
+    : sc_core::sc_module(name), socket("socket"), config_(config), clock_(clock) {
+  for (auto& b : banks) {
+    banks_.push_back({std::move(b), 0, 0});
+    calendars_.emplace_back(config.ports, bank_count());
+  }
+  queue_cycles_.assign(banks_.size(), 0);
   socket.register_b_transport(this, &PortedMemory::b_transport);
 }
 
@@ -23,60 +23,140 @@ std::int64_t PortedMemory::accesses() const {
   return n;
 }
 
+std::int64_t PortedMemory::queue_cycles() const {
+  std::int64_t n = 0;
+  for (std::int64_t q : queue_cycles_) n += q;
+  return n;
+}
+
+std::int64_t PortedMemory::book(int group, std::int64_t from, std::int64_t earliest,
+                                std::int64_t address, bool write) {
+  const auto g = static_cast<std::size_t>(group);
+  const std::int64_t start = calendars_[g].book(from, address);
+  queue_cycles_[g] += std::max<std::int64_t>(0, start - earliest);
+  if (write) {
+    ++banks_[g].writes;
+  } else {
+    ++banks_[g].reads;
+  }
+  return start + config_.latency;
+}
+
+std::int64_t PortedMemory::book_run(const AccessExtension& ext, bool write, std::int64_t arrival) {
+  std::int64_t done = arrival;
+  std::int64_t ready = arrival;  // a dependent access's earliest issue: the previous data back
+  for (int i = 0; i < ext.count; ++i) {
+    const std::int64_t address = ext.address >= 0 ? ext.address + i : SlotCalendar::kNoAddress;
+    // An independent burst's i-th access could at best issue i / ports cycles after arrival
+    // (every port free): waiting longer than that is contention, which book() counts. It is
+    // booked from arrival, so it still takes any earlier slot a bank conflict left open.
+    if (ext.dependent) {
+      ready = book(ext.bank, ready, ready, address, write);
+    } else {
+      ready = book(ext.bank, arrival, arrival + i / config_.ports, address, write);
+    }
+    done = std::max(done, ready);
+  }
+  return done;
+}
+
+std::int64_t PortedMemory::book_chains(const AccessChains& chains, std::int64_t arrival) {
+  std::int64_t done = arrival;
+  std::int64_t ready = arrival;
+  std::vector<int> started(banks_.size(), 0);  // chains begun per group, for their earliest issue
+  for (const AccessChains::Step& s : chains.steps()) {
+    const auto g = static_cast<std::size_t>(s.group);
+    for (int i = 0; i < s.count; ++i) {
+      const std::int64_t address = s.address >= 0 ? s.address + i : SlotCalendar::kNoAddress;
+      if (s.starts_chain && i == 0) {
+        // Chains are independent: each may issue once its address is known; the k-th chain of
+        // a group could at best issue k / ports cycles after that.
+        const std::int64_t from = arrival + s.not_before;
+        ready = book(s.group, from, from + started[g]++ / config_.ports, address, s.write);
+      } else {
+        ready = book(s.group, ready, ready, address, s.write);
+      }
+      done = std::max(done, ready);
+    }
+  }
+  return done;
+}
+
 void PortedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
   AccessExtension* ext = nullptr;
   trans.get_extension(ext);
-  const int count = ext ? ext->count : 1;
-  const bool dependent = ext ? ext->dependent : false;
-  const int bank = ext ? ext->bank : 0;
-  if (bank < 0 || bank >= static_cast<int>(banks_.size()) || count < 0) {
+  const AccessExtension plain;  // a transaction without the extension: one access to group 0
+  const AccessExtension& e = ext ? *ext : plain;
+  const int groups = static_cast<int>(banks_.size());
+  bool ok = true;
+  if (e.chains) {
+    for (const AccessChains::Step& s : e.chains->steps())
+      ok = ok && s.group >= 0 && s.group < groups && s.count >= 0 && s.not_before >= 0;
+  } else {
+    ok = e.bank >= 0 && e.bank < groups && e.count >= 0;
+  }
+  if (!ok) {
     trans.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
     return;
   }
+  // Nothing can be booked before the present any more: the calendars forget the past.
+  const std::int64_t now = clock_.now();
+  for (SlotCalendar& c : calendars_) c.advance(now);
   const std::int64_t arrival = clock_.to_cycles(sc_core::sc_time_stamp() + delay);
-  std::int64_t t = arrival;
-  std::int64_t done = arrival;
-  for (int i = 0; i < count; ++i) {
-    auto port = std::min_element(port_free_.begin(), port_free_.end());
-    const std::int64_t start = std::max(t, *port);
-    queue_cycles_ += start - t;
-    *port = start + 1;
-    done = start + config_.latency;
-    t = dependent ? done : start + 1;
-  }
-  if (trans.is_write()) {
-    banks_[static_cast<std::size_t>(bank)].writes += count;
-  } else {
-    banks_[static_cast<std::size_t>(bank)].reads += count;
-  }
+  const std::int64_t done =
+      e.chains ? book_chains(*e.chains, arrival) : book_run(e, trans.is_write(), arrival);
   delay = clock_.cycles(done) - sc_core::sc_time_stamp();
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
 }
 
-std::int64_t MemoryLink::access(const Clock& clock, int bank, int count, bool dependent,
-                                bool write) {
-  if (count <= 0) return 0;
+std::int64_t MemoryLink::transport(const Clock& clock, AccessExtension& ext, bool write) {
   tlm::tlm_generic_payload trans;
-  AccessExtension ext;
-  ext.count = count;
-  ext.dependent = dependent;
-  ext.bank = bank;
   trans.set_extension(&ext);
   trans.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
   trans.set_address(0);
   trans.set_data_ptr(nullptr);
   trans.set_data_length(0);
   sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
-  const std::int64_t t0 = clock.now();
   socket->b_transport(trans, delay);
   trans.clear_extension(&ext);
-  // A refused access is a wiring error of the design (a bank the memory does not have), not
+  // A refused access is a wiring error of the design (a group the memory does not have), not
   // something to simulate past.
   if (!trans.is_response_ok()) {
-    throw std::logic_error(std::string(socket.name()) + ": access to bank " +
-                           std::to_string(bank) + " refused: " + trans.get_response_string());
+    throw std::logic_error(std::string(socket.name()) + ": access to group " +
+                           std::to_string(ext.bank) + " refused: " + trans.get_response_string());
   }
-  sc_core::wait(delay);
+  return clock.to_cycles(sc_core::sc_time_stamp() + delay);
+}
+
+std::int64_t MemoryLink::reserve(const Clock& clock, int bank, int count, bool dependent,
+                                 bool write) {
+  if (count <= 0) return clock.now();
+  AccessExtension ext;
+  ext.count = count;
+  ext.dependent = dependent;
+  ext.bank = bank;
+  return transport(clock, ext, write);
+}
+
+std::int64_t MemoryLink::reserve_chains(const Clock& clock, const AccessChains& chains) {
+  if (chains.empty()) return clock.now();
+  AccessExtension ext;
+  ext.chains = &chains;
+  bool write = false;
+  for (const AccessChains::Step& s : chains.steps()) write = write || s.write;
+  return transport(clock, ext, write);
+}
+
+std::int64_t MemoryLink::access(const Clock& clock, int bank, int count, bool dependent,
+                                bool write) {
+  const std::int64_t t0 = clock.now();
+  clock.wait(reserve(clock, bank, count, dependent, write) - t0);
+  return clock.now() - t0;
+}
+
+std::int64_t MemoryLink::access_chains(const Clock& clock, const AccessChains& chains) {
+  const std::int64_t t0 = clock.now();
+  clock.wait(reserve_chains(clock, chains) - t0);
   return clock.now() - t0;
 }
 

@@ -1,14 +1,23 @@
 #pragma once
-// The port timing every on-chip SRAM subsystem shares, as a TLM-2.0 target: `ports` accesses can
-// start per cycle, each returns its data `latency` cycles later. Requests that find every port
-// taken wait for one, so contention between modules shows up as time. A transaction may carry a
-// run of accesses (AccessExtension): dependent ones (a probe sequence, a pointer chase) issue one
-// after the other's data returns; independent ones (a burst of node reads) issue back to back.
+// The port timing every on-chip SRAM subsystem shares, as a TLM-2.0 target. A memory has one or
+// more port groups (the Grid and the Linked Memory of a hash-grid memory are two), each with
+// `ports` ports; a port starts one access per cycle and its data returns `latency` cycles later.
+// Each group keeps a calendar of its issue slots (plumbing/slot_calendar.h): a request books the
+// first free slot at or after the cycle it may issue, so requesters share a cycle's ports, an
+// independent burst takes every free port of a cycle, and the idle cycles between a dependent
+// chain's accesses stay open to whoever arrives. With `banks` > 1 an access that carries an
+// address also needs its bank free in that cycle. Requests are served in the order they reach
+// the memory (first come, first booked).
 //
-// The memory subsystems of the paper (memories/) derive from it: each adds its banks, its sizes,
-// its contents (backed by a models/ data structure) and its inventory. Contents are reached the
-// way TLM's direct memory interface reaches data: functionally and without time, through the
-// link's contents port; the time is paid by the link's access transactions.
+// A transaction carries either one run of accesses to one group (AccessExtension: dependent ones
+// issue when the previous one's data is back, independent ones as ports allow) or a set of
+// independent chains (plumbing/access_chains.h). Its delay comes back as the time the last data
+// returns; the link waits for it (access) or only learns it (reserve), so a stage can overlap.
+//
+// The memory subsystems of the paper (memories/) derive from it: each adds its sizes, its
+// contents (backed by a models/ data structure) and its inventory. Contents are reached the way
+// TLM's direct memory interface reaches data: functionally and without time, through the link's
+// contents port; the time is paid by the link's access transactions.
 #include <any>
 #include <cstdint>
 #include <string>
@@ -20,15 +29,20 @@
 #include <tlm>
 
 #include "models/config/architecture_config.h"
+#include "plumbing/access_chains.h"
 #include "plumbing/clock.h"
 #include "plumbing/hardware_part.h"
+#include "plumbing/slot_calendar.h"
 
 namespace scalempa {
 
 struct AccessExtension : tlm::tlm_extension<AccessExtension> {
   int count = 1;
   bool dependent = false;
-  int bank = 0;
+  int bank = 0;                                     // the port group
+  std::int64_t address = SlotCalendar::kNoAddress;  // the first access's, for bank conflicts
+  // If set, the transaction is these chains instead (count, dependent, bank, address unused).
+  const AccessChains* chains = nullptr;
 
   tlm::tlm_extension_base* clone() const override { return new AccessExtension(*this); }
   void copy_from(const tlm::tlm_extension_base& other) override {
@@ -36,6 +50,8 @@ struct AccessExtension : tlm::tlm_extension<AccessExtension> {
   }
 };
 
+// Accesses of one port group (named `banks` in the reports, as the paper's Grid and Linked
+// Memory are called banks there; not the `banks` key, which interleaves a group's words).
 struct BankStats {
   std::string name;
   std::int64_t reads = 0;
@@ -59,21 +75,36 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig& config, const Clock& clock,
                std::vector<std::string> banks);
 
-  int ports() const { return static_cast<int>(port_free_.size()); }
+  int ports() const { return config_.ports; }  // per port group
   int latency() const { return config_.latency; }
+  // Word banks per port group (1: unbanked; the `banks` key's 0 means the same).
+  int bank_count() const { return config_.banks > 1 ? config_.banks : 1; }
+  // Reads and writes per port group, in the order the memory named its groups.
   const std::vector<BankStats>& banks() const { return banks_; }
   std::int64_t accesses() const;
-  std::int64_t queue_cycles() const { return queue_cycles_; }   // cycles requests waited for a port
+  // Cycles accesses waited beyond their earliest possible issue: an independent burst's k-th
+  // access (and a chain set's k-th chain) could issue k / ports cycles after arrival, a chain's
+  // next access when the previous one's data is back; anything later is contention.
+  std::int64_t queue_cycles() const;
+  std::int64_t queue_cycles(int group) const {
+    return queue_cycles_[static_cast<std::size_t>(group)];
+  }
   std::int64_t busy_port_cycles() const { return accesses(); }  // one issue cycle per access
 
  private:
   void b_transport(int id, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay);
+  // Books one access of `group` in the first free slot from cycle `from`, counting the cycles
+  // it issues after `earliest` as queueing; returns the cycle its data is back.
+  std::int64_t book(int group, std::int64_t from, std::int64_t earliest, std::int64_t address,
+                    bool write);
+  std::int64_t book_run(const AccessExtension& ext, bool write, std::int64_t arrival);
+  std::int64_t book_chains(const AccessChains& chains, std::int64_t arrival);
 
   MemoryPortsConfig config_;
   const Clock& clock_;
   std::vector<BankStats> banks_;
-  std::vector<std::int64_t> port_free_;  // first cycle each port can issue again
-  std::int64_t queue_cycles_ = 0;
+  std::vector<SlotCalendar> calendars_;  // per port group
+  std::vector<std::int64_t> queue_cycles_;
 };
 
 // Bank numbers of the hash-grid memories.
@@ -97,9 +128,16 @@ class MemoryLink {
     socket.bind(target.socket);
     contents_port.bind(target);
   }
-  // Issues `count` accesses to `bank` and waits until the last one's data is back. Returns the
-  // cycles it took.
+  // Issues `count` accesses to port group `bank` (dependent: each after the previous one's data
+  // is back; independent: as the group's ports allow) and waits until the last one's data is
+  // back. Returns the cycles it took.
   std::int64_t access(const Clock& clock, int bank, int count, bool dependent, bool write);
+  // Issues every chain at once and waits until the last data is back. Returns the cycles taken.
+  std::int64_t access_chains(const Clock& clock, const AccessChains& chains);
+  // The same without waiting: books the accesses from now and returns the cycle the last data
+  // is back, so the caller can do other work meanwhile (and wait for it when it needs the data).
+  std::int64_t reserve(const Clock& clock, int bank, int count, bool dependent, bool write);
+  std::int64_t reserve_chains(const Clock& clock, const AccessChains& chains);
   // The memory's data structure, as the memory's header documents it (C: a models/ type).
   template <class C>
   C& contents() {
@@ -107,6 +145,8 @@ class MemoryLink {
   }
 
  private:
+  std::int64_t transport(const Clock& clock, AccessExtension& ext, bool write);
+
   std::string memory_;
 };
 

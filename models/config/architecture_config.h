@@ -13,19 +13,24 @@
 namespace scalempa {
 
 struct MemoryPortsConfig {
-  int ports = 2;    // accesses that can start per cycle
+  int ports = 2;    // accesses that can start per port group (Grid, Linked Memory) per cycle
   int latency = 1;  // cycles from issue to data (single-cycle on-chip SRAM)
+  // Word-interleaved banks per port group: two accesses whose addresses fall in the same bank
+  // (address % banks) cannot issue in the same cycle. 0 or 1: unbanked, the default (the paper
+  // does not say the memories are banked).
+  int banks = 0;
 
   template <class V>
   void visit(V& v) {
-    v.integer("ports", ports, between(1, 64), "accesses issued per cycle");
+    v.integer("ports", ports, between(1, 64), "accesses issued per cycle per port group");
     v.integer("latency", latency, between(1, 1000), "cycles per access");
+    v.integer("banks", banks, between(0, 64), "word banks per port group (0, 1: unbanked)");
   }
 };
 
 // The Exploration Tree Memory's capacity: one word per node (its configuration, parent, cost,
-// first child and next sibling). Area and power only: the timed model does not stop at it, the
-// run report says when a task's tree outgrew it.
+// first child and next sibling). Enforced: a node beyond it ends the task `memory_full`, in the
+// timed model and in the software planners alike (RunConfig copies it into the planner).
 struct TreeMemoryConfig : MemoryPortsConfig {
   int nodes = 4096;
 
@@ -94,9 +99,12 @@ struct FifoDepthsConfig {
   int ns_distance = 2;      //   collection -> distance evaluation
   int ns_finish = 2;        //   distance -> steering / neighbour list
   int ns_dedup = 2;         // lanes -> deduplication
+  int ns_chunks = 4;        // lanes -> the shared distance units: distance tasks
   int extensions = 4;       // Neighbor Search (dedup) -> Collision Check motion requests
   int cc_check_points = 8;  // Collision Check's shared check-point queue
   int cc_gather = 2;        // in each collision-check unit: kinematics -> obstacle gather
+  int cc_cells = 2;         //   (grid) obstacle-cell generation -> address collection
+  int cc_collect = 2;       //   (grid) address collection -> obstacle collector
   int cc_load = 2;          //   gather -> OBB load
   int cc_sat = 2;           //   load -> SAT
   int refinement = 4;       // -> Tree Refinement (neighbour lists and drop notices)
@@ -111,9 +119,12 @@ struct FifoDepthsConfig {
     v.integer("ns_distance", ns_distance, depth, "per lane: collection -> distance buffer");
     v.integer("ns_finish", ns_finish, depth, "per lane: distance -> finish buffer");
     v.integer("ns_dedup", ns_dedup, depth, "lanes -> deduplication");
+    v.integer("ns_chunks", ns_chunks, depth, "lanes -> distance units: distance tasks");
     v.integer("extensions", extensions, depth, "motion requests to collision check");
     v.integer("cc_check_points", cc_check_points, depth, "shared check-point queue");
     v.integer("cc_gather", cc_gather, depth, "per unit: kinematics -> gather buffer");
+    v.integer("cc_cells", cc_cells, depth, "per unit: cell generation -> address collection");
+    v.integer("cc_collect", cc_collect, depth, "per unit: address collection -> collector");
     v.integer("cc_load", cc_load, depth, "per unit: gather -> OBB load buffer");
     v.integer("cc_sat", cc_sat, depth, "per unit: OBB load -> SAT buffer");
     v.integer("refinement", refinement, depth, "tree refinement input");
@@ -138,8 +149,14 @@ struct SamplingConfig {
 
 struct NeighborSearchConfig {
   std::string variant = "grid";
-  int lanes = 2;                 // parallel lanes (parallelism factor)
-  int distance_multipliers = 8;  // per lane; one distance takes ceil(D / m) cycles + pipeline
+  int lanes = 2;  // parallel lanes (parallelism factor)
+  // The distance units, a pool shared by the lanes (Sec. IV-C2 task-level parallelism): a job's
+  // candidates are cut into tasks of distance_chunk candidates, each run on whichever unit is
+  // free. One per lane by default (set by parallelism), so the default design keeps one lane's
+  // worth of multipliers per lane.
+  int distance_units = 2;
+  int distance_chunk = 8;        // candidates per distance task
+  int distance_multipliers = 8;  // per unit; a distance issues every ceil(D / m) cycles
   int distance_pipeline = 3;
   int steer_latency = 12;   // divide + square root + scale, per x_new
   int address_latency = 2;  // cell address (clamp + hash) per cell looked up
@@ -148,7 +165,11 @@ struct NeighborSearchConfig {
   void visit(V& v) {
     v.text("variant", variant, {}, "module variant");
     v.integer("lanes", lanes, between(1, 64), "parallel lanes (default: architecture.parallelism)");
-    v.integer("distance_multipliers", distance_multipliers, between(1, 64), "multipliers per lane");
+    v.integer("distance_units", distance_units, between(1, 64),
+              "distance units shared by the lanes (default: architecture.parallelism)");
+    v.integer("distance_chunk", distance_chunk, between(1, 4096), "candidates per distance task");
+    v.integer("distance_multipliers", distance_multipliers, between(1, 64),
+              "multipliers per distance unit");
     v.integer("distance_pipeline", distance_pipeline, between(0, 64), "distance unit depth");
     v.integer("steer_latency", steer_latency, between(1, 1000), "steering cycles");
     v.integer("address_latency", address_latency, between(1, 1000), "cycles per cell address");
@@ -171,10 +192,14 @@ struct CollisionCheckConfig {
   std::string variant = "grid";
   int units = 2;             // collision-check units sharing the check-point queue
   int sat_units = 2;         // SAT units per collision-check unit
-  int sat_multipliers = 78;  // per SAT unit: one test takes ceil(117 / m) cycles + pipeline
+  int sat_multipliers = 78;  // per SAT unit: a test takes ceil(multiplies / m) cycles + pipeline
   int sat_pipeline = 4;
   int fk_multipliers = 48;  // per unit, for the robot's forward kinematics
   int cell_latency = 1;     // obstacle-cell generation, cycles per cell
+  // The SAT datapath's formulation: "paper" counts 459 multiplies and 315 additions per OBB-OBB
+  // test (Sec. III-A), "ericson" the 117 and 96 of models/geometry/sat.h. It sets the cycles per
+  // test, the SAT adders and comparators per multiplier, and the energy of a test.
+  std::string sat_formulation = "paper";
 
   template <class V>
   void visit(V& v) {
@@ -186,17 +211,28 @@ struct CollisionCheckConfig {
     v.integer("sat_pipeline", sat_pipeline, between(0, 64), "SAT pipeline depth");
     v.integer("fk_multipliers", fk_multipliers, between(1, 1024), "forward-kinematics multipliers");
     v.integer("cell_latency", cell_latency, between(1, 1000), "cycles per obstacle cell");
+    v.text("sat_formulation", sat_formulation, {"paper", "ericson"},
+           "SAT operation counts: paper 459/315, ericson 117/96 multiplies/additions");
   }
 };
 
 struct TreeRefinementConfig {
   std::string variant = "speculative";
   int cost_units = 8;  // cost-to-come adders / comparators per cycle
+  // D, batches in flight (Sec. III-B2): batch k searches the tree as committed through batch
+  // k - D, so its sampling, search and extension checks overlap the commits of the D - 1 before
+  // it. 1: each batch waits for the previous commit. It changes what is planned, so the planner
+  // gets it too (planner.speculation_depth, copied by RunConfig). The default, 2, is the
+  // smallest depth at which the front of one batch overlaps the commit of the one before, as the
+  // paper's pipeline does (our choice: the paper gives no depth).
+  int speculation_depth = 2;
 
   template <class V>
   void visit(V& v) {
     v.text("variant", variant, {}, "module variant");
     v.integer("cost_units", cost_units, between(1, 1024), "cost adders and comparators");
+    v.integer("speculation_depth", speculation_depth, between(1, 8),
+              "batches in flight: batch k searches the tree committed through batch k - D");
   }
 };
 
@@ -222,7 +258,8 @@ struct ArchitectureConfig {
   // Baxter's 7. A robot with more joints (or more link OBBs) does not fit.
   int max_dof = 7;
   // The parallelism factor N (Sec. IV-C2): samples per batch (planner.samples_per_batch), LFSR
-  // lanes, neighbour-search lanes and collision-check units, each unless set on its own.
+  // lanes, neighbour-search lanes and distance units and collision-check units, each unless set
+  // on its own.
   int parallelism = 2;
   // The technology table (configs/tech/NAME.yaml) for area and power; absent: "28nm".
   TechTable tech;
@@ -241,7 +278,7 @@ struct ArchitectureConfig {
     v.number("clock_mhz", clock_mhz, between(1, 10000), "clock frequency");
     v.integer("max_dof", max_dof, between(1, 16), "robot DOF the datapaths are built for");
     v.integer("parallelism", parallelism, between(1, 64),
-              "parallelism factor N: samples per batch, LFSR lanes, NS lanes, CC units");
+              "parallelism factor N: batch size, LFSR lanes, NS lanes, distance units, CC units");
     v.section("sampling", sampling);
     v.section("neighbor_search", neighbor_search);
     v.section("grid_engine", grid_engine);

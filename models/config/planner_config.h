@@ -2,6 +2,7 @@
 // The RRT* parameters shared by every planner (and by the accelerator model, which plans the
 // same way).
 #include <cstdint>
+#include <string>
 
 #include "models/config/visitor.h"
 
@@ -97,9 +98,19 @@ struct PlannerConfig {
   double near_radius_max = 0;       // 0: 2 x stride
   int samples_per_batch = 2;        // N (T1); set by architecture.parallelism unless given
   double min_sample_distance = 0;   // sample filter distance; 0: stride
+  // Where x_rand comes from: "lfsr", the Sampling Module's 16-bit LFSR lanes (the paper's
+  // hardware), or "rng", a 64-bit software generator (the reference). It follows
+  // architecture.sampling.variant, or sets it when the variant is not given.
+  std::string sampler = "lfsr";
   FeatureConfig features;
   NodeGridConfig node_grid;
   ObstacleGridConfig obstacle_grid;
+  // Not keys of their own: the architecture's, copied by RunConfig (as the grid memory sizes),
+  // because they change what is planned. Batches in flight (architecture.tree_refinement.
+  // speculation_depth), and the tree nodes the Exploration Tree Memory holds
+  // (architecture.memories.exploration_tree.nodes; 0: no limit).
+  int speculation_depth = 1;
+  int tree_capacity = 0;
 
   double resolution() const { return collision_resolution > 0 ? collision_resolution : stride / 8; }
   double tolerance() const { return goal_tolerance > 0 ? goal_tolerance : stride; }
@@ -108,6 +119,7 @@ struct PlannerConfig {
   double filter_distance() const { return min_sample_distance > 0 ? min_sample_distance : stride; }
   // Samples per batch as planned: N with conditional parallelism (T1), else one.
   int batch_size() const { return features.parallel_batches ? samples_per_batch : 1; }
+  bool lfsr_sampler() const { return sampler == "lfsr"; }
 
   template <class V>
   void visit(V& v) {
@@ -131,6 +143,8 @@ struct PlannerConfig {
               "samples per batch (default: architecture.parallelism)");
     v.number("min_sample_distance", min_sample_distance, between(0, 1e6),
              "sample filter (0: stride)");
+    v.text("sampler", sampler, {"lfsr", "rng"},
+           "sample source: LFSR lanes or software RNG (follows architecture.sampling.variant)");
     v.section("features", features);
     v.section("node_grid", node_grid);
     v.section("obstacle_grid", obstacle_grid);

@@ -22,6 +22,8 @@ void apply_parallelism(RunConfig& c) {
   derive("planner.samples_per_batch", c.planner.samples_per_batch);
   derive("architecture.sampling.lfsr_lanes", c.architecture.sampling.lfsr_lanes);
   derive("architecture.neighbor_search.lanes", c.architecture.neighbor_search.lanes);
+  derive("architecture.neighbor_search.distance_units",
+         c.architecture.neighbor_search.distance_units);
   derive("architecture.collision_check.units", c.architecture.collision_check.units);
 }
 

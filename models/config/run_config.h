@@ -26,6 +26,7 @@ inline void copy_memory_sizes(const MemoriesConfig& m, PlannerConfig& p) {
   };
   copy(m.multires_hash_grid, p.node_grid);
   copy(m.obstacle_hash_grid, p.obstacle_grid);
+  p.tree_capacity = m.exploration_tree.nodes;
 }
 
 struct RunConfig {
@@ -48,6 +49,7 @@ struct RunConfig {
     v.check(!robot.name.empty(), "robot", "a run config must name a robot");
     // The grid memories' sizes are the architecture's; the software planner plans with them.
     copy_memory_sizes(architecture.memories, planner);
+    planner.speculation_depth = architecture.tree_refinement.speculation_depth;
     const auto& node = architecture.memories.multires_hash_grid;
     const auto& obstacle = architecture.memories.obstacle_hash_grid;
     v.check(
