@@ -1,6 +1,7 @@
 #include "models/geometry/sat.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace scalempa {
 namespace {
@@ -68,6 +69,12 @@ SatOpCount sat_op_count(int axes_tested) {
   for (int axis = 1; axis <= axes_tested && axis <= 15; ++axis)
     add(axis <= 3 ? kFaceA : axis <= 6 ? kFaceB : kEdge);
   return c;
+}
+
+SatOpCount sat_formulation_op_count(const std::string& formulation) {
+  if (formulation == "paper") return sat_paper_op_count();
+  if (formulation == "ericson") return sat_full_op_count();
+  throw std::invalid_argument("unknown SAT formulation '" + formulation + "'");
 }
 
 }  // namespace scalempa

@@ -12,7 +12,11 @@
 // The paper counts 459 and 315 for one 3D test. That count fits a formulation that forms each of
 // the 15 axes explicitly (9 cross products: 54 mul) and projects both boxes' extents onto it
 // with full 3-vector dot products; reusing R and t, as here, removes most of that work. The
-// accelerator model takes our count, which is what a datapath built on this formulation does.
+// accelerator model takes either (architecture.collision_check.sat_formulation): the paper's,
+// by default, to model the paper's hardware, or ours, what a datapath built on this one does.
+// Both decide the same overlap, so the formulation changes cost, never the plan.
+#include <string>
+
 #include "models/geometry/obb.h"
 
 namespace scalempa {
@@ -38,9 +42,19 @@ inline bool obb_overlap(const Obb& a, const Obb& b) {
 // Operations executed by a test that evaluated `axes_tested` axes (in the order of sat_test).
 SatOpCount sat_op_count(int axes_tested);
 
-// The cost of one full test (all 15 axes).
+// The cost of one full test (all 15 axes) in the formulation above ("ericson").
 inline SatOpCount sat_full_op_count() {
   return sat_op_count(15);
 }
+
+// The paper's count for one full test (Sec. III-A: 459 multiplications, 315 additions), with one
+// comparison per axis as here.
+inline SatOpCount sat_paper_op_count() {
+  return {459, 315, 15};
+}
+
+// One full test's cost in the named formulation: "paper" or "ericson" (the values
+// architecture.collision_check.sat_formulation accepts); std::invalid_argument for another.
+SatOpCount sat_formulation_op_count(const std::string& formulation);
 
 }  // namespace scalempa

@@ -1,6 +1,8 @@
 #define SC_INCLUDE_DYNAMIC_PROCESSES
 #include "modules/collision_check/collision_check_module.h"
 
+#include <stdexcept>
+
 #include "models/geometry/sat.h"
 #include "models/grid/hash_grid.h"
 #include "models/planning/collision_checker.h"
@@ -10,20 +12,27 @@
 namespace scalempa {
 
 CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildContext& ctx)
+    : CollisionCheckModule(name, ctx, GatherStages::kBuiltin) {}
+
+CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildContext& ctx,
+                                           GatherStages gather)
     : CollisionCheckIf(name, ctx) {
   const FifoDepthsConfig& f = ctx.arch.fifos;
   points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points);
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     const std::string p = "cc_unit" + std::to_string(u);
-    units_.push_back(
-        {ctx.fifo<Point>(p + "_gather", f.cc_gather), ctx.fifo<Point>(p + "_load", f.cc_load),
-         ctx.fifo<Point>(p + "_sat", f.cc_sat), ctx.unit(p + ".kinematics", "cc_kinematics"),
-         ctx.unit(p + ".sat", "sat"), p});
+    units_.push_back({ctx.fifo<Point>(p + "_gather", f.cc_gather),
+                      ctx.fifo<Point>(p + "_load", f.cc_load),
+                      ctx.fifo<Point>(p + "_sat", f.cc_sat),
+                      ctx.unit(p + ".kinematics", "cc_kinematics"),
+                      ctx.unit(p + ".sat", "sat"),
+                      p,
+                      {}});
   }
   // A check point: the robot's forward kinematics (adders in the 3/4 ratio of a 3x4 transform
-  // product); a link box written to the link registers; a full SAT test (all 15 axes, the
-  // obstacle OBB into the SAT registers).
-  const SatOpCount sat = sat_full_op_count();
+  // product); a link box written to the link registers; a full SAT test (all 15 axes in the
+  // configured formulation, the obstacle OBB into the SAT registers).
+  const SatOpCount sat = sat_cost();
   OperationCounts point, link, test;
   point.multiplies = kinematics_multiplies(ctx.robot);
   point.additions = 0.75 * kinematics_multiplies(ctx.robot);
@@ -38,12 +47,21 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     sc_core::sc_spawn([this, u] { kinematics_stage(u); },
                       sc_core::sc_gen_unique_name("kinematics"));
-    sc_core::sc_spawn([this, u] { gather_stage(u); }, sc_core::sc_gen_unique_name("gather"));
+    if (gather == GatherStages::kBuiltin)
+      sc_core::sc_spawn([this, u] { gather_stage(u); }, sc_core::sc_gen_unique_name("gather"));
     sc_core::sc_spawn([this, u] { load_stage(u); }, sc_core::sc_gen_unique_name("load"));
     sc_core::sc_spawn([this, u] { sat_stage(u); }, sc_core::sc_gen_unique_name("sat"));
   }
   sc_core::sc_spawn([this] { extension_dispatcher(); }, "extension_dispatcher");
   sc_core::sc_spawn([this] { request_dispatcher(); }, "request_dispatcher");
+}
+
+SatOpCount CollisionCheckModule::sat_cost() const {
+  return sat_formulation_op_count(ctx_.arch.collision_check.sat_formulation);
+}
+
+void CollisionCheckModule::gather(Point&, int) {
+  throw std::logic_error(std::string(name()) + ": gather() of a variant with its own stages");
 }
 
 int CollisionCheckModule::kinematics_multiplies(const Robot& robot) {
@@ -56,10 +74,11 @@ ModuleDesign CollisionCheckModule::inventory() const {
   const auto& f = ctx_.arch.fifos;
   const std::int64_t U = cc.units;
   const std::int64_t S = cc.sat_units;
-  const SatOpCount sat = sat_full_op_count();
+  const SatOpCount sat = sat_cost();
   ModuleDesign m{"collision_check", "kinematics, SAT units", {}, {}, {}};
   // A SAT unit: sat_multipliers multipliers and the adders and comparators of the test in the
-  // same proportion (models/geometry/sat.h: 117 multiplies, 96 additions, 15 comparisons).
+  // same proportion (models/geometry/sat.h: the paper's 459 multiplies, 315 additions, 15
+  // comparisons, or Ericson's 117, 96, 15).
   const std::int64_t sat_adders =
       ceil_div(static_cast<std::int64_t>(cc.sat_multipliers) * sat.additions, sat.multiplies);
   const std::int64_t sat_cmps =
@@ -168,10 +187,13 @@ void CollisionCheckModule::load_stage(int unit) {
   Unit& U = units_[static_cast<std::size_t>(unit)];
   for (;;) {
     Point p = U.to_load->read();
-    int n = 0;
-    for (const auto& c : p.candidates) n += static_cast<int>(c.size());
+    // Every candidate's OBB is an independent read at its obstacle's address (its ID), so the
+    // reads share the memory's ports and, if it is banked, conflict by ID.
+    U.loads.clear();
+    for (const auto& c : p.candidates)
+      for (int id : c) U.loads.single(0, false, id);
     const std::int64_t t0 = ctx_.clock.now();
-    obb_memory.access(ctx_.clock, 0, n, false, false);
+    obb_memory.access_chains(ctx_.clock, U.loads);
     ctx_.trace.record("collision_check", U.name + ".load", "OBB load", t0, ctx_.clock.now());
     U.to_sat->write(std::move(p));
   }
@@ -180,8 +202,7 @@ void CollisionCheckModule::load_stage(int unit) {
 void CollisionCheckModule::sat_stage(int unit) {
   Unit& U = units_[static_cast<std::size_t>(unit)];
   const auto& cc = ctx_.arch.collision_check;
-  const int per_test =
-      (sat_full_op_count().multiplies + cc.sat_multipliers - 1) / cc.sat_multipliers;
+  const std::int64_t per_test = ceil_div(sat_cost().multiplies, cc.sat_multipliers);
   for (;;) {
     Point p = U.to_sat->read();
     TaskContext& t = task();

@@ -2,18 +2,22 @@
 // The Collision Check Module. Every motion to check (extensions from Neighbor Search; parent,
 // rewire and goal motions from Tree Refinement) is cut into its Q check points, which go into
 // one shared queue; `units` collision-check units take points from it as they come free
-// (dynamic scheduling). A unit is four buffered pipeline stages:
+// (dynamic scheduling). A unit is a chain of buffered pipeline stages, so consecutive check
+// points overlap:
 //   kinematics  the robot's link OBBs at the check point
-//   gather      each link's candidate obstacles (variant-specific: the obstacle hash grid with
-//               the obstacle collector merging repeated IDs, or every obstacle)
-//   load        the candidates' OBBs from the Obstacle OBB Memory
-//   sat         SAT tests on the unit's SAT units, stopping at the first overlap
+//   gather      each link's candidate obstacles (variant-specific: every obstacle in one stage,
+//               or the grid's own stages: obstacle-cell generation, address collection from the
+//               obstacle hash grid, and the obstacle collector merging repeated IDs)
+//   load        the candidates' OBBs from the Obstacle OBB Memory, independent reads
+//   sat         SAT tests on the unit's SAT units, stopping at the first overlap; a test costs
+//               ceil(multiplies / sat_multipliers) cycles in the configured formulation
 // A motion is decided when all its points are done or one collides; points of a motion already
 // known to collide are dropped as they reach a unit.
 #include <map>
 #include <string>
 #include <vector>
 
+#include "models/geometry/sat.h"
 #include "modules/collision_check/collision_check_if.h"
 
 namespace scalempa {
@@ -29,6 +33,12 @@ class CollisionCheckModule : public CollisionCheckIf {
   static int kinematics_multiplies(const Robot& robot);
 
  protected:
+  // Who fills a point's candidates between the kinematics and OBB-load stages: the module's
+  // gather stage calling gather(), or the variant's own stages, reading gather_input(unit) and
+  // writing gather_output(unit), which it spawns itself.
+  enum class GatherStages { kBuiltin, kVariant };
+  CollisionCheckModule(sc_core::sc_module_name name, BuildContext& ctx, GatherStages gather);
+
   struct Point {
     int motion = 0;
     Config q;
@@ -37,8 +47,19 @@ class CollisionCheckModule : public CollisionCheckIf {
     std::vector<std::vector<int>> candidates;  // per link
     std::int64_t start = 0;
   };
-  // Fills point.candidates; waits for its own lookups and merging.
-  virtual void gather(Point& point, int unit) = 0;
+  // Fills point.candidates; waits for its own lookups and merging (GatherStages::kBuiltin only).
+  virtual void gather(Point& point, int unit);
+  BoundedFifo<Point>* gather_input(int unit) const {
+    return units_[static_cast<std::size_t>(unit)].to_gather;
+  }
+  BoundedFifo<Point>* gather_output(int unit) const {
+    return units_[static_cast<std::size_t>(unit)].to_load;
+  }
+  const std::string& unit_name(int unit) const {
+    return units_[static_cast<std::size_t>(unit)].name;
+  }
+  // One full SAT test's operations in the configured formulation.
+  SatOpCount sat_cost() const;
 
  private:
   struct Motion {
@@ -64,6 +85,7 @@ class CollisionCheckModule : public CollisionCheckIf {
     UnitActivity* kinematics;
     UnitActivity* sat;
     std::string name;
+    AccessChains loads;  // the load stage's OBB reads, rebuilt per point
   };
   BoundedFifo<Point>* points_;  // the shared check-point queue: the module's input FIFO
   std::vector<Unit> units_;

@@ -1,6 +1,15 @@
-// Collision check through the Obstacle Hash-grid Memory (the paper's design, T3 on): each link
-// OBB's AABB selects cells, their obstacle IDs are read, and the obstacle collector merges IDs
-// that several cells return before the OBBs are loaded.
+// Collision check through the Obstacle Hash-grid Memory (the paper's design, T3 on, Sec. IV-C1).
+// The gather of each unit is three pipeline stages with bounded buffers between them, so
+// consecutive check points overlap:
+//   cells      obstacle-cell generation: each link OBB's AABB and the cells it overlaps,
+//              cell_latency cycles per cell
+//   collect    obstacle-address collection: one dependent chain per cell (its probes in the Grid
+//              Memory, then its overflow chunks in the Linked Memory), the cells' chains
+//              independent of one another and issued together
+//   collector  the Obstacle Collector: one ID per cycle, merging the IDs several cells of a link
+//              returned, so each obstacle's OBB is loaded once per link
+// The candidates are GridChecker's, in the same order (cells in order, first occurrence kept).
+#define SC_INCLUDE_DYNAMIC_PROCESSES
 #include <algorithm>
 
 #include "models/grid/hash_grid.h"
@@ -14,7 +23,8 @@ namespace {
 class GridCollisionCheck : public CollisionCheckModule {
  public:
   GridCollisionCheck(sc_core::sc_module_name name, BuildContext& ctx)
-      : CollisionCheckModule(name, ctx), grid_memory("grid_memory", "obstacle_hash_grid_memory") {
+      : CollisionCheckModule(name, ctx, GatherStages::kVariant),
+        grid_memory("grid_memory", "obstacle_hash_grid_memory") {
     uses(grid_memory);
     // A link OBB's AABB (|R| h: 9 multiplies, 12 additions); a cell's address (quantise and
     // hash: 6 multiplies, 5 additions); an ID through the collector (a compare, a seen bit).
@@ -28,6 +38,23 @@ class GridCollisionCheck : public CollisionCheckModule {
     link_aabb_ = actions_.declare("link_aabbs", aabb);
     cell_ = actions_.declare("obstacle_cells", cell);
     collected_ = actions_.declare("collected_ids", id);
+    const FifoDepthsConfig& f = ctx.arch.fifos;
+    for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
+      const std::string p = unit_name(u);
+      stages_.push_back({ctx.fifo<GridPoint>(p + "_cells", f.cc_cells),
+                         ctx.fifo<GridPoint>(p + "_collect", f.cc_collect),
+                         ctx.unit(p + ".cells", "cc_cells"),
+                         ctx.unit(p + ".collector", "cc_collector"),
+                         {},
+                         {},
+                         0});
+    }
+    for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
+      sc_core::sc_spawn([this, u] { cell_stage(u); }, sc_core::sc_gen_unique_name("cells"));
+      sc_core::sc_spawn([this, u] { collect_stage(u); }, sc_core::sc_gen_unique_name("collect"));
+      sc_core::sc_spawn([this, u] { collector_stage(u); },
+                        sc_core::sc_gen_unique_name("collector"));
+    }
   }
 
   MemoryLink grid_memory;
@@ -45,66 +72,123 @@ class GridCollisionCheck : public CollisionCheckModule {
     m.parts.push_back({"collector comparators", Primitive::kComparator, U});
     m.parts.push_back({"collector seen bits", Primitive::kRegisterBit,
                        U * ctx_.arch.memories.obstacle_obb.entries});
+    // The stage buffers: a point and a link's cell range (two 3D corners) towards address
+    // collection; a point and one Grid Memory entry's IDs towards the collector.
+    const auto& f = ctx_.arch.fifos;
+    const int point_bits = kWord + ctx_.arch.max_dof * kWord;
+    for (int u = 0; u < ctx_.arch.collision_check.units; ++u) {
+      const std::string unit = "cc_unit" + std::to_string(u);
+      m.fifos.push_back({unit + "_cells", f.cc_cells, point_bits + 2 * 3 * kWord});
+      m.fifos.push_back(
+          {unit + "_collect", f.cc_collect,
+           point_bits + ctx_.arch.memories.obstacle_hash_grid.local_capacity * kIdBits});
+    }
     return m;
   }
 
   void start_task(TaskContext& task) override {
     CollisionCheckModule::start_task(task);
-    seen_.assign(static_cast<std::size_t>(ctx_.arch.collision_check.units),
-                 std::vector<std::uint32_t>(task.task.obstacles.size(), 0));
-    stamp_.assign(seen_.size(), 0);
-  }
-
- protected:
-  void gather(Point& p, int unit) override {
-    const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
-    // Each unit has its own collector state: units interleave while they wait for memory.
-    auto& seen = seen_[static_cast<std::size_t>(unit)];
-    std::uint32_t& stamp = stamp_[static_cast<std::size_t>(unit)];
-    TaskContext& t = task();
-    std::vector<CellKey> cells;
-    std::vector<std::uint32_t> ids;
-    p.candidates.assign(p.links.size(), {});
-    // The stage's work is summed and waited for once per point: cell generation, then the probe
-    // sequences (Grid Memory) and overflow chains (Linked Memory) one after another, then the
-    // collector's compares. Issuing them as separate waits gives the same time at one-cycle
-    // memory latency and costs the simulation far more.
-    std::int64_t cell_cycles = 0, probes = 0, hops = 0, compares = 0;
-    for (std::size_t l = 0; l < p.links.size(); ++l) {
-      cells.clear();
-      grid.cells_of(p.links[l].aabb(), cells);
-      cell_cycles +=
-          static_cast<std::int64_t>(cells.size()) * ctx_.arch.collision_check.cell_latency;
-      ++stamp;
-      int collected = 0;
-      for (const CellKey& c : cells) {
-        ids.clear();
-        const CellAccess a = grid.read(c, ids);
-        t.stats.obstacle_probe_depth.add(a.cost.probes);
-        t.stats.linked_hops += a.cost.hops;
-        probes += a.cost.probes;
-        hops += a.cost.hops;
-        for (std::uint32_t id : ids) {
-          ++collected;
-          if (seen[id] == stamp) continue;
-          seen[id] = stamp;
-          p.candidates[l].push_back(static_cast<int>(id));
-        }
-      }
-      compares += collected;  // the collector compares one ID per cycle
-      actions_.count(link_aabb_);
-      actions_.count(cell_, static_cast<std::int64_t>(cells.size()));
-      actions_.count(collected_, collected);
+    for (Stages& s : stages_) {
+      s.seen.assign(task.task.obstacles.size(), 0);
+      s.stamp = 0;
     }
-    ctx_.clock.wait(cell_cycles);
-    grid_memory.access(ctx_.clock, kGridBank, static_cast<int>(probes), true, false);
-    grid_memory.access(ctx_.clock, kLinkedBank, static_cast<int>(hops), true, false);
-    ctx_.clock.wait(compares);
   }
 
  private:
-  std::vector<std::vector<std::uint32_t>> seen_;  // per unit: the stamp that last collected an ID
-  std::vector<std::uint32_t> stamp_;
+  // A check point between the grid's stages: per link, the cells it overlaps, then the IDs
+  // their entries and chunks hold (repeats included, cell by cell).
+  struct GridPoint {
+    Point point;
+    std::vector<std::vector<CellKey>> cells;
+    std::vector<std::vector<std::uint32_t>> ids;
+  };
+  struct Stages {
+    BoundedFifo<GridPoint>* to_collect;
+    BoundedFifo<GridPoint>* to_collector;
+    UnitActivity* cells;
+    UnitActivity* collector;
+    AccessChains chains;  // the collect stage's lookups, rebuilt per point
+    // The collector's state: per obstacle, the stamp of the link that last collected it. Each
+    // unit has its own, as each has its own collector.
+    std::vector<std::uint32_t> seen;
+    std::uint32_t stamp;
+  };
+
+  void cell_stage(int unit) {
+    Stages& S = stages_[static_cast<std::size_t>(unit)];
+    for (;;) {
+      GridPoint g;
+      g.point = gather_input(unit)->read();
+      const std::int64_t t0 = ctx_.clock.now();
+      const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
+      g.cells.resize(g.point.links.size());
+      std::int64_t cells = 0;
+      for (std::size_t l = 0; l < g.point.links.size(); ++l) {
+        grid.cells_of(g.point.links[l].aabb(), g.cells[l]);
+        cells += static_cast<std::int64_t>(g.cells[l].size());
+      }
+      actions_.count(link_aabb_, static_cast<std::int64_t>(g.point.links.size()));
+      actions_.count(cell_, cells);
+      S.cells->work(ctx_.clock, cells * ctx_.arch.collision_check.cell_latency);
+      ctx_.trace.record("collision_check", unit_name(unit) + ".cells", "obstacle cells", t0,
+                        ctx_.clock.now());
+      S.to_collect->write(std::move(g));
+    }
+  }
+
+  void collect_stage(int unit) {
+    Stages& S = stages_[static_cast<std::size_t>(unit)];
+    for (;;) {
+      GridPoint g = S.to_collect->read();
+      const std::int64_t t0 = ctx_.clock.now();
+      const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
+      TaskContext& t = task();
+      g.ids.resize(g.cells.size());
+      S.chains.clear();
+      for (std::size_t l = 0; l < g.cells.size(); ++l) {
+        for (const CellKey& c : g.cells[l]) {
+          // read() appends this cell's IDs after the earlier cells' ones.
+          const CellAccess a = grid.read(c, g.ids[l]);
+          t.stats.obstacle_probe_depth.add(a.cost.probes);
+          t.stats.linked_hops += a.cost.hops;
+          S.chains.begin_chain();
+          S.chains.step(kGridBank, a.cost.probes);
+          S.chains.step(kLinkedBank, a.cost.hops);
+        }
+      }
+      grid_memory.access_chains(ctx_.clock, S.chains);
+      ctx_.trace.record("collision_check", unit_name(unit) + ".collect", "obstacle addresses", t0,
+                        ctx_.clock.now());
+      S.to_collector->write(std::move(g));
+    }
+  }
+
+  void collector_stage(int unit) {
+    Stages& S = stages_[static_cast<std::size_t>(unit)];
+    for (;;) {
+      GridPoint g = S.to_collector->read();
+      const std::int64_t t0 = ctx_.clock.now();
+      Point& p = g.point;
+      p.candidates.assign(p.links.size(), {});
+      std::int64_t collected = 0;
+      for (std::size_t l = 0; l < g.ids.size(); ++l) {
+        ++S.stamp;
+        for (std::uint32_t id : g.ids[l]) {
+          if (S.seen[id] == S.stamp) continue;
+          S.seen[id] = S.stamp;
+          p.candidates[l].push_back(static_cast<int>(id));
+        }
+        collected += static_cast<std::int64_t>(g.ids[l].size());
+      }
+      actions_.count(collected_, collected);
+      S.collector->work(ctx_.clock, collected);  // one ID compared per cycle
+      ctx_.trace.record("collision_check", unit_name(unit) + ".collector", "obstacle collector", t0,
+                        ctx_.clock.now());
+      gather_output(unit)->write(std::move(p));
+    }
+  }
+
+  std::vector<Stages> stages_;
   ActionCounter::Id link_aabb_, cell_, collected_;
 };
 

@@ -1,5 +1,7 @@
 #include "modules/grid_engine/grid_search_engine.h"
 
+#include <algorithm>
+
 #include "models/grid/hash_grid.h"
 #include "models/power/datapath_widths.h"
 
@@ -50,38 +52,47 @@ ModuleDesign GridSearchEngine::inventory() const {
 
 void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, bool write) {
   actions_.count(cell_address_, static_cast<std::int64_t>(accesses.size()));
-  // One wait for the cell addresses and one chain per bank: the lookups are sequential anyway,
-  // and at one-cycle memory latency this is the same time as access by access.
-  int probes = 0, hops = 0;
-  for (const CellAccess& a : accesses) {
-    probes += a.cost.probes;
-    hops += a.cost.hops;
+  // One chain per cell: its probes in the Grid Memory, each after the previous entry is back
+  // (linear probing); for an insert the found entry's write (tag, count, local buffer); then its
+  // overflow chunks in the Linked Memory, each after the pointer that leads to it. The address
+  // unit computes one cell address every address_latency cycles, and each cell's chain issues
+  // as soon as its address is ready, so independent cells' lookups overlap in the memory.
+  // Built and sent with no wait in between, so one buffer serves every lane calling in.
+  AccessChains& chains = chains_;
+  chains.clear();
+  const int address = ctx_.arch.neighbor_search.address_latency;
+  for (std::size_t i = 0; i < accesses.size(); ++i) {
+    const CellAccess& a = accesses[i];
+    chains.begin_chain(static_cast<int>(i + 1) * address);
+    chains.step(kGridBank, a.cost.probes, false);
+    if (write) chains.step(kGridBank, 1, true);
+    chains.step(kLinkedBank, a.cost.hops, write);
   }
-  ctx_.clock.wait(static_cast<std::int64_t>(accesses.size()) *
-                  ctx_.arch.neighbor_search.address_latency);
-  memory.access(ctx_.clock, kGridBank, probes, true, false);
-  // An insert writes each entry it found (tag, count, local buffer).
-  if (write) memory.access(ctx_.clock, kGridBank, static_cast<int>(accesses.size()), true, true);
-  memory.access(ctx_.clock, kLinkedBank, hops, true, write);
+  const std::int64_t addresses_done =
+      ctx_.clock.now() + static_cast<std::int64_t>(accesses.size()) * address;
+  const std::int64_t done = memory.reserve_chains(ctx_.clock, chains);
+  ctx_.clock.wait(std::max(done, addresses_done) - ctx_.clock.now());
 }
 
 void GridSearchEngine::begin_batch() {
   TaskContext& t = task();
-  const std::int64_t before = t.stats.folds;
   index().begin_batch(t.stats);
   // Density per level: a product over the dimensions and a compare, per level.
   const int levels = index().grid().levels();
   ctx_.clock.wait(levels);
   actions_.count(level_select_, levels);
-  if (t.stats.folds > before) {
-    // Folding re-inserts every stored ID of the finest level into its enlarged table.
-    const int n = t.kernel.tree().size();
-    memory.access(ctx_.clock, kGridBank, 2 * n, false, true);
-  }
+  // Folding re-hashes the finest level into its enlarged table: every entry it reads and every
+  // probe of the re-insertions in the Grid Memory, every chunk read or re-linked in the Linked
+  // Memory, as the software grid counted them. The re-hash streams entry after entry, so each
+  // group's traffic is an independent burst; it is charged as writes (a rewrite of the table).
+  const MemoryCost& fold = index().last_fold();
+  const std::int64_t grid_done = memory.reserve(ctx_.clock, kGridBank, fold.probes, false, true);
+  const std::int64_t linked_done = memory.reserve(ctx_.clock, kLinkedBank, fold.hops, false, true);
+  ctx_.clock.wait(std::max(grid_done, linked_done) - ctx_.clock.now());
 }
 
-int GridSearchEngine::nearest(const Config& q, int* candidates) {
-  const int id = index().nearest(q, task().stats);
+int GridSearchEngine::nearest(const Config& q, std::int64_t batch, int* candidates) {
+  const int id = index().nearest(q, index().batch_view(batch), task().stats);
   *candidates = static_cast<int>(index().last_lookup().candidates.size());
   // Copied: another lane's lookup may overwrite the index's record while this one waits.
   const std::vector<CellAccess> accesses = index().last_lookup().accesses;
@@ -89,9 +100,10 @@ int GridSearchEngine::nearest(const Config& q, int* candidates) {
   return id;
 }
 
-std::vector<int> GridSearchEngine::neighborhood(const Config& q, double r, int* candidates) {
+std::vector<int> GridSearchEngine::neighborhood(const Config& q, double r, std::int64_t batch,
+                                                int* candidates) {
   std::vector<int> out;
-  index().near(q, r, out, task().stats);
+  index().near(q, r, index().batch_view(batch), out, task().stats);
   *candidates = static_cast<int>(index().last_lookup().candidates.size());
   const std::vector<CellAccess> accesses = index().last_lookup().accesses;
   timed_accesses(accesses, false);

@@ -8,6 +8,7 @@
 
 #include "models/planning/index/grid_index.h"
 #include "modules/grid_engine/grid_engine_if.h"
+#include "plumbing/access_chains.h"
 
 namespace scalempa {
 
@@ -19,8 +20,9 @@ class GridSearchEngine : public GridEngineIf {
 
   ModuleDesign inventory() const override;
   void begin_batch() override;
-  int nearest(const Config& q, int* candidates) override;
-  std::vector<int> neighborhood(const Config& q, double r, int* candidates) override;
+  int nearest(const Config& q, std::int64_t batch, int* candidates) override;
+  std::vector<int> neighborhood(const Config& q, double r, std::int64_t batch,
+                                int* candidates) override;
   bool insert(int id) override;
 
  private:
@@ -28,6 +30,7 @@ class GridSearchEngine : public GridEngineIf {
   void timed_accesses(const std::vector<CellAccess>& accesses, bool write);
 
   ActionCounter::Id cell_address_, node_insert_, level_select_;
+  AccessChains chains_;  // the call's chains (kept to reuse its storage)
 };
 
 }  // namespace scalempa

@@ -192,10 +192,11 @@ TEST_F(SimTest, CollisionCheckModuleBruteLinksNoObstacleGridMemory) {
 
 // One free motion on one unit of the brute variant. Its Q - 1 check points stream through the
 // unit's four stages: kinematics (1 + ceil(FK multiplies / fk_multipliers)), gather (none: every
-// obstacle is a candidate), load (a burst of n OBB reads: n - 1 + latency) and SAT (ceil(n /
-// sat_units) rounds of ceil(117 / sat_multipliers) cycles, plus the pipeline). SAT is the slowest
-// stage, so once the first point has reached it, it never waits: the motion is decided after
-// kinematics + load + (Q - 1) x SAT.
+// obstacle is a candidate), load (n independent OBB reads on the memory's ports: ceil(n / ports)
+// - 1 + latency) and SAT (ceil(n / sat_units) rounds of ceil(459 / sat_multipliers) cycles in
+// the paper's formulation, the default, plus the pipeline). SAT is the slowest stage, so once the
+// first point has reached it, it never waits: the motion is decided after kinematics + load +
+// (Q - 1) x SAT.
 TEST_F(SimTest, CollisionCheckModuleBruteTakesTheDocumentedTimeOnOneUnit) {
   ModuleHarness h(load_config("drone", {{"architecture.parallelism", "1"}}, 1));
   const Motions m = motions_of(h);
@@ -206,10 +207,12 @@ TEST_F(SimTest, CollisionCheckModuleBruteTakesTheDocumentedTimeOnOneUnit) {
   const std::int64_t kinematics =
       1 + ceil_div(CollisionCheckModule::kinematics_multiplies(h.workload.robot),
                    a.collision_check.fk_multipliers);
-  const std::int64_t load = n - 1 + a.memories.obstacle_obb.latency;
+  const std::int64_t load =
+      ceil_div(n, a.memories.obstacle_obb.ports) - 1 + a.memories.obstacle_obb.latency;
+  ASSERT_EQ(a.collision_check.sat_formulation, "paper");
   const std::int64_t sat =
       ceil_div(n, a.collision_check.sat_units) *
-          ceil_div(sat_full_op_count().multiplies, a.collision_check.sat_multipliers) +
+          ceil_div(sat_paper_op_count().multiplies, a.collision_check.sat_multipliers) +
       a.collision_check.sat_pipeline;
   ASSERT_GT(sat, load);
   ASSERT_GT(sat, kinematics);
@@ -221,6 +224,57 @@ TEST_F(SimTest, CollisionCheckModuleBruteTakesTheDocumentedTimeOnOneUnit) {
     cycles = h.now();
   }));
   EXPECT_EQ(cycles, kinematics + load + (q - 1) * sat);
+}
+
+// The SAT formulation is cost only: the paper's 459 multiplies and 315 additions per test against
+// Ericson's 117 and 96 plan the same trees with the same SAT tests, take longer (a test is
+// ceil(459 / 78) = 6 cycles on the default SAT unit instead of ceil(117 / 78) = 2), count the
+// difference in the sat_tests action's operations (energy), and build the SAT unit's adders and
+// comparators in the test's proportion to its multipliers (area).
+TEST_F(SimTest, SatFormulationChangesCyclesAreaAndEnergyNotThePlan) {
+  const std::string names[2] = {"paper", "ericson"};
+  SimRunResult sim[2];
+  RunConfig config[2];
+  for (int k = 0; k < 2; ++k) {
+    fresh_context();
+    config[k] = load_config("drone", {{"architecture.collision_check.sat_formulation", names[k]}});
+    sim[k] = run_sim(config[k], make_workload(config[k]));
+    ASSERT_FALSE(sim[k].deadlock) << sim[k].deadlock_report;
+  }
+  ASSERT_EQ(sim[0].tasks.size(), sim[1].tasks.size());
+  std::int64_t tests = 0;
+  for (std::size_t t = 0; t < sim[0].tasks.size(); ++t) {
+    EXPECT_TRUE(same_configs(sim[0].tasks[t].plan.path, sim[1].tasks[t].plan.path));
+    EXPECT_EQ(sim[0].tasks[t].plan.nodes, sim[1].tasks[t].plan.nodes);
+    EXPECT_EQ(sim[0].tasks[t].plan.stats.sat_tests, sim[1].tasks[t].plan.stats.sat_tests);
+    // A task may be bound elsewhere (a short one hardly checks); the total must gain.
+    EXPECT_LE(sim[1].tasks[t].cycles, sim[0].tasks[t].cycles);
+    tests += sim[0].tasks[t].plan.stats.sat_tests;
+  }
+  ASSERT_GT(tests, 0);
+  EXPECT_LT(sim[1].total_cycles, sim[0].total_cycles);
+  // Energy: everything else Collision Check does is the same work.
+  const OperationCounts& paper = sim[0].operations.at("collision_check");
+  const OperationCounts& ericson = sim[1].operations.at("collision_check");
+  EXPECT_DOUBLE_EQ(paper.multiplies - ericson.multiplies, (459.0 - 117.0) * tests);
+  EXPECT_DOUBLE_EQ(paper.additions - ericson.additions, (315.0 - 96.0) * tests);
+  // Area: per SAT unit ceil(78 x 315 / 459) = 54 adders and ceil(78 x 15 / 459) = 3 comparators
+  // (paper) against ceil(78 x 96 / 117) = 64 and ceil(78 x 15 / 117) = 10 (Ericson).
+  const auto& cc = config[0].architecture.collision_check;
+  ASSERT_EQ(cc.sat_multipliers, 78);
+  const std::int64_t sat_units = static_cast<std::int64_t>(cc.units) * cc.sat_units;
+  const auto count = [](const Design& d, const std::string& part) {
+    for (const ModuleDesign& m : d.modules)
+      for (const Part& item : m.parts)
+        if (m.name == "collision_check" && item.name == part) return item.count;
+    return std::int64_t{-1};
+  };
+  EXPECT_EQ(count(sim[0].design, "SAT adders"), sat_units * 54);
+  EXPECT_EQ(count(sim[1].design, "SAT adders"), sat_units * 64);
+  EXPECT_EQ(count(sim[0].design, "SAT comparators"), sat_units * 3);
+  EXPECT_EQ(count(sim[1].design, "SAT comparators"), sat_units * 10);
+  EXPECT_LT(sim[0].area.module("collision_check").area_um2,
+            sim[1].area.module("collision_check").area_um2);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // The Grid Search Engine alone. The test plays the engine's callers (Neighbor Search lanes and
 // the tree-update logic) from its driver thread; the multires engine works on a real
 // Multi-resolution Hash-grid Memory. Functionally it must answer exactly as a GridIndex over the
-// same tree given the same calls; its time is grid_search_engine.cpp's: per call, address_latency
-// per cell looked up, then the probe sequence and the overflow chain as dependent accesses
-// (latency each), and for an insert a write of every entry it found.
+// same tree given the same calls; its time is grid_search_engine.cpp's: the address unit yields
+// cell k's address (k + 1) x address_latency cycles into the call, and from then cell k's chain
+// runs: its probe sequence, for an insert the write of the entry it found, and its overflow
+// chain, as dependent accesses (latency each). The cells' chains are independent, so the call
+// takes as long as its slowest chain (or the address unit), when no access waits for a port.
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -17,12 +19,15 @@ namespace {
 
 std::int64_t lookup_cycles(const ArchitectureConfig& a, const std::vector<CellAccess>& accesses,
                            bool insert) {
-  std::int64_t chained = 0;
-  for (const CellAccess& c : accesses) chained += c.cost.probes + c.cost.hops;
-  const auto cells = static_cast<std::int64_t>(accesses.size());
-  if (insert) chained += cells;
-  return cells * a.neighbor_search.address_latency +
-         chained * a.memories.multires_hash_grid.latency;
+  const std::int64_t address = a.neighbor_search.address_latency;
+  std::int64_t done = static_cast<std::int64_t>(accesses.size()) * address;
+  for (std::size_t k = 0; k < accesses.size(); ++k) {
+    const CellAccess& c = accesses[k];
+    const std::int64_t chained = c.cost.probes + c.cost.hops + (insert ? 1 : 0);
+    done = std::max(done, static_cast<std::int64_t>(k + 1) * address +
+                              chained * a.memories.multires_hash_grid.latency);
+  }
+  return done;
 }
 
 std::vector<Config> random_queries(const Robot& robot, int n) {
@@ -85,14 +90,14 @@ EngineRun check_against_grid_index(const Overrides& overrides) {
       const GridLookup lookup = reference.last_lookup();
       std::int64_t t = h.now();
       int candidates = -1;
-      EXPECT_EQ(engine->nearest(q, &candidates), want);
+      EXPECT_EQ(engine->nearest(q, 0, &candidates), want);  // batch 0, the one begun
       EXPECT_EQ(candidates, static_cast<int>(lookup.candidates.size()));
       EXPECT_EQ(h.now() - t, lookup_cycles(a, lookup.accesses, false));
       std::vector<int> near;
       reference.near(q, r, near, stats);
       const GridLookup range = reference.last_lookup();
       t = h.now();
-      EXPECT_EQ(engine->neighborhood(q, r, &candidates), near);
+      EXPECT_EQ(engine->neighborhood(q, r, 0, &candidates), near);
       EXPECT_EQ(candidates, static_cast<int>(range.candidates.size()));
       EXPECT_EQ(h.now() - t, lookup_cycles(a, range.accesses, false));
       out.nonempty_neighborhoods += near.empty() ? 0 : 1;
@@ -127,8 +132,10 @@ TEST_F(SimTest, GridEngineLookupTimeScalesWithMemoryLatency) {
 TEST_F(SimTest, GridEngineRefusesInsertsWhenTheMemoryIsFull) {
   const EngineRun r =
       check_against_grid_index({{"architecture.memories.multires_hash_grid.entries", "4"},
-                                {"architecture.memories.multires_hash_grid.linked_chunks", "0"}});
+                                {"architecture.memories.multires_hash_grid.linked_chunks", "0"},
+                                {"architecture.memories.multires_hash_grid.ports", "8"}});
   EXPECT_GT(r.inserts_refused, 0);
+  EXPECT_EQ(r.queue_cycles, 0);
 }
 
 // The engine of a brute-force design: no memory, inserts and level selection take no time, and
@@ -144,8 +151,8 @@ TEST_F(SimTest, NoGridEngineAcceptsInsertsAndRefusesLookups) {
     engine->begin_batch();
     EXPECT_EQ(h.now(), t0);
     int candidates = 0;
-    EXPECT_THROW(engine->nearest(h.task.task.start, &candidates), std::logic_error);
-    EXPECT_THROW(engine->neighborhood(h.task.task.start, 1.0, &candidates), std::logic_error);
+    EXPECT_THROW(engine->nearest(h.task.task.start, 0, &candidates), std::logic_error);
+    EXPECT_THROW(engine->neighborhood(h.task.task.start, 1.0, 0, &candidates), std::logic_error);
   }));
 }
 

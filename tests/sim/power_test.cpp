@@ -154,17 +154,28 @@ TEST_F(PowerDesign, TheDefaultDesignCountsItsResources) {
   EXPECT_DOUBLE_EQ(a.sram_kb, 150 + 34 + 72 + 5 + 88 + 7.5);
 }
 
+Overrides paper_sized(const std::string& depth) {
+  return {{"architecture.memories.multires_hash_grid.entries", "512"},
+          {"architecture.memories.multires_hash_grid.linked_chunks", "512"},
+          {"architecture.memories.obstacle_hash_grid.entries", "512"},
+          {"architecture.memories.obstacle_hash_grid.linked_chunks", "128"},
+          {"architecture.tree_refinement.speculation_depth", depth}};
+}
+
 TEST_F(PowerDesign, ThePaperSizedDesignLandsOnThePaper) {
   // The calibration point (configs/tech/28nm.yaml): the default design with the memories cut to
-  // the paper's 202 KB. Area is the paper's 0.88 mm^2 within 10%, SRAM 202 KB within 10%.
-  const AreaResult a =
-      area_of(baxter({{"architecture.memories.multires_hash_grid.entries", "512"},
-                      {"architecture.memories.multires_hash_grid.linked_chunks", "512"},
-                      {"architecture.memories.obstacle_hash_grid.entries", "512"},
-                      {"architecture.memories.obstacle_hash_grid.linked_chunks", "128"}}));
+  // the paper's 202 KB, as it was calibrated, with one batch in flight. Area is the paper's
+  // 0.88 mm^2 within 10%, SRAM 202 KB within 10%, the compute share 33% within 5 points.
+  const AreaResult a = area_of(baxter(paper_sized("1")));
   EXPECT_NEAR(a.area_um2 * 1e-6, 0.88, 0.088);
   EXPECT_NEAR(a.sram_kb, 202, 20.2);
   EXPECT_NEAR(a.compute_um2 / a.area_um2, 0.3309, 0.05);
+  // Two batches in flight (the default) double Tree Refinement's flip-flop batch buffer: more
+  // area, all of it compute-side; the total stays within the paper's 10%.
+  const AreaResult d2 = area_of(baxter(paper_sized("2")));
+  EXPECT_GT(d2.area_um2, a.area_um2);
+  EXPECT_DOUBLE_EQ(d2.area_um2 - a.area_um2, d2.compute_um2 - a.compute_um2);
+  EXPECT_NEAR(d2.area_um2 * 1e-6, 0.88, 0.088);
 }
 
 TEST_F(PowerDesign, PartsAddUpToTheTotals) {
@@ -252,19 +263,20 @@ TEST_F(PowerDesign, TheSameCountsGiveTheSameEnergy) {
 }
 
 TEST_F(PowerDesign, ASatTestCostsItsMultipliesAdditionsAndComparisons) {
-  // The module declares what its actions cost; a short run shows the SAT test's 117 multiplies,
-  // 96 additions and 15 comparisons reach the energy. The drone with brute-force collision check:
-  // its kinematics cost no arithmetic and there is no cell generation, so the SAT tests are all
-  // of Collision Check's arithmetic.
+  // The module declares what its actions cost; a short run shows the SAT test's 459 multiplies,
+  // 315 additions and 15 comparisons (the paper's formulation, the default) reach the energy. The
+  // drone with brute-force collision check: its kinematics cost no arithmetic and there is no cell
+  // generation, so the SAT tests are all of Collision Check's arithmetic.
   const RunConfig config =
       load_config("drone", {{"architecture.collision_check.variant", "brute"}}, 1);
   const SimRunResult sim = run_sim(config, make_workload(config));
   ASSERT_FALSE(sim.deadlock) << sim.deadlock_report;
   const double tests = sim.actions.at("collision_check").at("sat_tests").get<double>();
   ASSERT_GT(tests, 0);
-  const SatOpCount sat = sat_full_op_count();
-  EXPECT_EQ(sat.multiplies, 117);
-  EXPECT_EQ(sat.additions, 96);
+  const SatOpCount sat =
+      sat_formulation_op_count(config.architecture.collision_check.sat_formulation);
+  EXPECT_EQ(sat.multiplies, 459);
+  EXPECT_EQ(sat.additions, 315);
   EXPECT_EQ(sat.comparisons, 15);
   RunActivity act;
   act.operations = sim.operations;
@@ -272,8 +284,8 @@ TEST_F(PowerDesign, ASatTestCostsItsMultipliesAdditionsAndComparisons) {
   act.clock_mhz = config.architecture.clock_mhz;
   const EnergyResult e = evaluate_energy(evaluate_area(sim.design, tech()), tech(), act);
   const OperationCounts& o = e.module("collision_check").operations;
-  EXPECT_EQ(o.multiplies, 117 * tests);
-  EXPECT_EQ(o.additions, 96 * tests);
+  EXPECT_EQ(o.multiplies, 459 * tests);
+  EXPECT_EQ(o.additions, 315 * tests);
   EXPECT_EQ(o.comparisons, 15 * tests);
 }
 
@@ -330,9 +342,13 @@ TEST_F(PowerDesign, BruteCollisionCheckBuildsNoObstacleGridMemory) {
     extra.insert(p.name);
     extra_um2 += p.area_um2;
   }
-  EXPECT_EQ(extra, (std::set<std::string>{"cell-generation multipliers", "cell-generation adders",
-                                          "cell-range registers", "collector comparators",
-                                          "collector seen bits"}));
+  // Baxter's default design has two collision-check units, each with the grid's two stage
+  // buffers (cell generation -> address collection -> collector).
+  EXPECT_EQ(extra,
+            (std::set<std::string>{
+                "cell-generation multipliers", "cell-generation adders", "cell-range registers",
+                "collector comparators", "collector seen bits", "FIFO cc_unit0_cells",
+                "FIFO cc_unit0_collect", "FIFO cc_unit1_cells", "FIFO cc_unit1_collect"}));
   const double memory_um2 = g.module("obstacle_hash_grid_memory").area_um2;
   EXPECT_GT(memory_um2, 0);
   EXPECT_LT(b.area_um2, g.area_um2);

@@ -30,8 +30,8 @@ inline void fresh_context() {
 // Every pipeline-stage buffer (the per-lane and per-unit FIFOs and ns_dedup) at `depth`, added to
 // `overrides`.
 inline Overrides with_stage_depth(Overrides overrides, int depth) {
-  for (const char* f :
-       {"ns_collect", "ns_distance", "ns_finish", "ns_dedup", "cc_gather", "cc_load", "cc_sat"})
+  for (const char* f : {"ns_collect", "ns_distance", "ns_finish", "ns_dedup", "cc_gather",
+                        "cc_cells", "cc_collect", "cc_load", "cc_sat"})
     overrides[std::string("architecture.fifos.") + f] = std::to_string(depth);
   return overrides;
 }
