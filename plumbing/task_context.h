@@ -16,7 +16,7 @@ struct TaskContext {
   Task task;
   PlanStats stats;  // declared before the kernel, which records into it
   RrtKernel kernel;
-  std::int64_t batch_index = 0;
+  std::int64_t batch_index = 0;  // the next batch to start
   IntDistribution batch_cycles;  // latency of every batch, start to commit
 };
 

@@ -42,7 +42,7 @@ double MultiResGrid::density(int level) const {
   return nodes_ / cells;
 }
 
-int MultiResGrid::select_level(MemoryCost* fold_cost) {
+int MultiResGrid::select_level(MemoryCost* fold_cost, int level_in_use) {
   int chosen = active_ - 1;
   if (nodes_ > 0) {
     for (int l = 0; l < active_; ++l) {
@@ -57,7 +57,7 @@ int MultiResGrid::select_level(MemoryCost* fold_cost) {
   // Fold the coarsest level when the finest level runs short of entries and the coarsest is not
   // the one in use: its Grid Memory is worth more to the finest level.
   int folded = 0;
-  while (active_ > 1 && chosen < active_ - 1 &&
+  while (active_ > 1 && chosen < active_ - 1 && level_in_use < active_ - 1 &&
          levels_[0].store->load_factor() >= config_.fold_load) {
     const int freed = levels_[static_cast<std::size_t>(active_ - 1)].store->entries();
     levels_.pop_back();
@@ -68,6 +68,10 @@ int MultiResGrid::select_level(MemoryCost* fold_cost) {
     levels_[0].store->resize(levels_[0].store->entries() + freed, fold_cost);
   }
   return folded;
+}
+
+GridView MultiResGrid::view() const {
+  return {selected_, static_cast<std::uint32_t>(nodes_), box_min_, box_max_};
 }
 
 bool MultiResGrid::insert(std::uint32_t id, const Config& q, std::vector<CellAccess>* accesses) {
@@ -90,13 +94,31 @@ bool MultiResGrid::insert(std::uint32_t id, const Config& q, std::vector<CellAcc
   return true;
 }
 
-void MultiResGrid::read_cell(const CellKey& cell, int level, GridLookup& out) const {
+void MultiResGrid::read_cell(const CellKey& cell, int level, std::uint32_t visible,
+                             GridLookup& out) const {
   const CellStore& store = *levels_[static_cast<std::size_t>(level)].store;
   CellAccess a;
   const int h = store.find(cell, &a.cost);
   a.found = h >= 0;
-  if (a.found) store.ids(h, out.candidates, &a.cost);
+  if (a.found) {
+    const std::size_t first = out.candidates.size();
+    store.ids(h, out.candidates, &a.cost);
+    // Nodes committed after the view was taken are not the batch's to see.
+    out.candidates.erase(
+        std::remove_if(out.candidates.begin() + static_cast<std::ptrdiff_t>(first),
+                       out.candidates.end(), [visible](std::uint32_t id) { return id >= visible; }),
+        out.candidates.end());
+  }
   out.accesses.push_back(a);
+}
+
+bool MultiResGrid::holds_visible(const CellKey& cell, int level, std::uint32_t visible) const {
+  const CellStore& store = *levels_[static_cast<std::size_t>(level)].store;
+  const int h = store.find(cell, nullptr);
+  if (h < 0) return false;
+  std::vector<std::uint32_t> ids;
+  store.ids(h, ids, nullptr);
+  return std::any_of(ids.begin(), ids.end(), [visible](std::uint32_t id) { return id < visible; });
 }
 
 namespace {
@@ -114,17 +136,19 @@ int manhattan(const CellKey& a, const CellKey& b) {
 }  // namespace
 
 void MultiResGrid::read_occupied(const std::vector<CellKey>& cells, int level,
-                                 GridLookup& out) const {
-  for (const CellKey& c : cells) read_cell(c, level, out);
+                                 std::uint32_t visible, GridLookup& out) const {
+  for (const CellKey& c : cells) read_cell(c, level, visible, out);
 }
 
-void MultiResGrid::nearest_candidates(const Config& q, GridLookup& out) const {
+void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
+                                      GridLookup& out) const {
   out.clear();
-  const int l = selected_;
-  const Config clamped = q.cwiseMax(box_min_).cwiseMin(box_max_);
+  const int l = view.level;
+  const std::uint32_t visible = view.visible;
+  const Config clamped = q.cwiseMax(view.box_min).cwiseMin(view.box_max);
   const CellKey center = cell_at(clamped, l);
-  const CellKey lo = cell_at(box_min_, l), hi = cell_at(box_max_, l);
-  read_cell(center, l, out);
+  const CellKey lo = cell_at(view.box_min, l), hi = cell_at(view.box_max, l);
+  read_cell(center, l, visible, out);
   out.hit = !out.candidates.empty();
   if (out.hit) return;
   int max_ring = 0;
@@ -140,7 +164,7 @@ void MultiResGrid::nearest_candidates(const Config& q, GridLookup& out) const {
         const int c = center[dim] + sign * remaining;
         if (c >= lo[dim] && c <= hi[dim]) {
           cell[dim] = c;
-          read_cell(cell, l, out);
+          read_cell(cell, l, visible, out);
         }
         if (remaining == 0) break;
       }
@@ -162,23 +186,28 @@ void MultiResGrid::nearest_candidates(const Config& q, GridLookup& out) const {
   // distance, in the ring's order (lexicographic in their offsets, as cell coordinates).
   std::vector<CellKey> cells;
   levels_[static_cast<std::size_t>(l)].store->occupied_cells(cells);
-  int nearest = std::numeric_limits<int>::max();
-  for (const CellKey& c : cells) nearest = std::min(nearest, manhattan(c, center));
-  std::vector<CellKey> ring_cells;
+  // Only cells with a visible node count, as in the ring scan.
+  std::vector<CellKey> seen;
   for (const CellKey& c : cells)
+    if (holds_visible(c, l, visible)) seen.push_back(c);
+  int nearest = std::numeric_limits<int>::max();
+  for (const CellKey& c : seen) nearest = std::min(nearest, manhattan(c, center));
+  std::vector<CellKey> ring_cells;
+  for (const CellKey& c : seen)
     if (manhattan(c, center) == nearest) ring_cells.push_back(c);
   std::sort(ring_cells.begin(), ring_cells.end(), [](const CellKey& a, const CellKey& b) {
     return std::lexicographical_compare(a.c.begin(), a.c.begin() + a.dims, b.c.begin(),
                                         b.c.begin() + b.dims);
   });
   out.clear();
-  read_occupied(ring_cells, l, out);
+  read_occupied(ring_cells, l, visible, out);
 }
 
-void MultiResGrid::range_candidates(const Config& q, double r, GridLookup& out) const {
+void MultiResGrid::range_candidates(const Config& q, double r, const GridView& view,
+                                    GridLookup& out) const {
   out.clear();
-  const int l = selected_;
-  const CellKey lo_box = cell_at(box_min_, l), hi_box = cell_at(box_max_, l);
+  const int l = view.level;
+  const CellKey lo_box = cell_at(view.box_min, l), hi_box = cell_at(view.box_max, l);
   CellKey lo = cell_at(q - Config::Constant(q.size(), r), l);
   CellKey hi = cell_at(q + Config::Constant(q.size(), r), l);
   double count = 1;
@@ -204,12 +233,12 @@ void MultiResGrid::range_candidates(const Config& q, double r, GridLookup& out) 
       }
       return false;
     });
-    read_occupied(inside, l, out);
+    read_occupied(inside, l, view.visible, out);
     return;
   }
   CellKey cell = lo;
   for (;;) {
-    read_cell(cell, l, out);
+    read_cell(cell, l, view.visible, out);
     int i = 0;
     for (; i < cell.dims; ++i) {
       if (++cell[i] <= hi[i]) break;

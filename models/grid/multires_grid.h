@@ -35,6 +35,17 @@ struct GridLookup {
   }
 };
 
+// What one batch's lookups see (Sec. III-B2, speculative batches): the level it selected and
+// the grid as it was when the batch began, i.e. node IDs below `visible` and their explored
+// region. Nodes inserted after that (IDs >= visible, committed by earlier batches still in
+// flight) are skipped, and "hit" and "first non-empty ring" are judged on visible nodes only, so
+// a lookup finds the same candidates whenever it runs.
+struct GridView {
+  int level = 0;
+  std::uint32_t visible = 0;
+  Config box_min, box_max;
+};
+
 class MultiResGrid {
  public:
   // `lower`/`upper`: the configuration space's bounds (cells are anchored at `lower`).
@@ -49,16 +60,27 @@ class MultiResGrid {
 
   // Chooses the level from the node count and the AABB (once per batch). Returns the number of
   // levels folded by this call; `fold_cost` gets the cost of re-inserting into the finest level.
-  int select_level(MemoryCost* fold_cost);
+  // `level_in_use`: the coarsest level a batch still in flight looks up (-1: none); folding
+  // never releases it.
+  int select_level(MemoryCost* fold_cost, int level_in_use = -1);
+  // The grid as it stands, with the selected level: what a batch beginning now sees.
+  GridView view() const;
 
   // Inserts node `id` at q into every active level. Returns false if a memory is full. Each
   // level's insertion is one access in `accesses`.
   bool insert(std::uint32_t id, const Config& q, std::vector<CellAccess>* accesses);
 
-  // Candidates for the nearest node to q at the selected level (hit cell or first non-empty ring).
-  void nearest_candidates(const Config& q, GridLookup& out) const;
-  // Candidates within the cells overlapped by the box q +- r at the selected level.
-  void range_candidates(const Config& q, double r, GridLookup& out) const;
+  // Candidates for the nearest node to q at the view's level (hit cell or first non-empty ring).
+  void nearest_candidates(const Config& q, const GridView& view, GridLookup& out) const;
+  // Candidates within the cells overlapped by the box q +- r at the view's level.
+  void range_candidates(const Config& q, double r, const GridView& view, GridLookup& out) const;
+  // The same against the grid as it stands (view()).
+  void nearest_candidates(const Config& q, GridLookup& out) const {
+    nearest_candidates(q, view(), out);
+  }
+  void range_candidates(const Config& q, double r, GridLookup& out) const {
+    range_candidates(q, r, view(), out);
+  }
 
   // Node Grid Memory load factor (finest level), and the sizes of the grid as configured and as
   // a dense grid over the whole configuration space.
@@ -74,8 +96,12 @@ class MultiResGrid {
   CellKey cell_at(const Config& q, int level) const;
   // Nodes per cell of `level` over the explored region's AABB.
   double density(int level) const;
-  void read_cell(const CellKey& cell, int level, GridLookup& out) const;
-  void read_occupied(const std::vector<CellKey>& cells, int level, GridLookup& out) const;
+  // Reads a cell's IDs and keeps those below `visible`.
+  void read_cell(const CellKey& cell, int level, std::uint32_t visible, GridLookup& out) const;
+  void read_occupied(const std::vector<CellKey>& cells, int level, std::uint32_t visible,
+                     GridLookup& out) const;
+  // True if the cell holds a node below `visible` (a host-side scan for the large-box fallback).
+  bool holds_visible(const CellKey& cell, int level, std::uint32_t visible) const;
 
   Config lower_, upper_;
   NodeGridConfig config_;

@@ -13,6 +13,7 @@ void PlanStats::merge(const PlanStats& o) {
   linked_hops += o.linked_hops;
   distance_evals += o.distance_evals;
   motions_checked += o.motions_checked;
+  speculative_motions += o.speculative_motions;
   check_points += o.check_points;
   sat_tests += o.sat_tests;
   sat_candidates_per_obb.merge(o.sat_candidates_per_obb);
@@ -56,6 +57,7 @@ nlohmann::ordered_json PlanStats::to_json() const {
   j["distance_evals"] = distance_evals;
   j["linked_hops"] = linked_hops;
   j["motions_checked"] = motions_checked;
+  j["speculative_motions"] = speculative_motions;
   j["check_points"] = check_points;
   j["sat_tests"] = sat_tests;
   if (nn_checked > 0) {

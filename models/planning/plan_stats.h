@@ -29,6 +29,10 @@ struct PlanStats {
   std::int64_t distance_evals = 0;
   // Collision checking.
   std::int64_t motions_checked = 0;
+  // Parent checks the accelerator issued ahead of the parent it found, in parallel (Sec.
+  // IV-C2), which the one-by-one software planner never makes (not in motions_checked; their
+  // check points and SAT tests are in the counts below).
+  std::int64_t speculative_motions = 0;
   std::int64_t check_points = 0;
   std::int64_t sat_tests = 0;
   IntDistribution sat_candidates_per_obb;  // per robot OBB per check point

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "models/grid/cell_key.h"
 #include "models/planning/rrt_star.h"
@@ -23,11 +25,14 @@ RrtKernel::RrtKernel(const PlannerConfig& config, const Robot& robot, const Task
       task_(task),
       batch_size_(batch_size),
       stats_(stats),
-      stream_(robot, task.goal, config.goal_bias,
-              derive_seed(static_cast<std::uint64_t>(config.seed),
-                          static_cast<std::uint64_t>(task.id))),
+      stream_(
+          robot, task.goal, config.goal_bias,
+          derive_seed(static_cast<std::uint64_t>(config.seed), static_cast<std::uint64_t>(task.id)),
+          config.lfsr_sampler(), batch_size),
       origin_(robot.lower()),
-      filter_cell_(config.node_grid.cell(config.stride)) {
+      filter_cell_(config.node_grid.cell(config.stride)),
+      depth_(std::max(1, config.speculation_depth)),
+      capacity_(config.tree_capacity) {
   tree_.add(task.start, -1, 0);
   if (config.time_limit_s > 0) {
     has_deadline_ = true;
@@ -37,19 +42,40 @@ RrtKernel::RrtKernel(const PlannerConfig& config, const Robot& robot, const Task
   }
 }
 
+// The samples of every batch begun: with speculation a begun batch may not have drawn yet, but
+// how many it draws is fixed (N, or what max_iterations leaves), so this is the count the
+// software order sees. (A caller that draws without beginning batches counts its draws.)
+std::int64_t RrtKernel::samples_begun() const {
+  return std::max(planned_, stats_.iterations);
+}
+
 bool RrtKernel::finished() const {
-  if (memory_full_ || stats_.iterations >= config_.max_iterations || timed_out_) return true;
+  const std::int64_t samples = samples_begun();
+  if (memory_full_ || samples >= config_.max_iterations || timed_out_) return true;
   if (has_deadline_ && std::chrono::steady_clock::now() >= deadline_) {
     timed_out_ = true;
     return true;
   }
-  return first_solution_ >= 0 && stats_.iterations - first_solution_ >= config_.refine_iterations;
+  return first_solution_ >= 0 && samples - first_solution_ >= config_.refine_iterations;
 }
 
-void RrtKernel::begin_batch() {
+const BatchView& RrtKernel::begin_batch() {
   ++stats_.batches;
-  rewired_.clear();
-  radius_ = RrtStarPlanner::near_radius(config_, tree_.size(), robot_.dof());
+  BatchView v;
+  v.batch = next_batch_++;
+  v.visible = tree_.size();
+  v.radius = RrtStarPlanner::near_radius(config_, v.visible, robot_.dof());
+  planned_ += std::max<std::int64_t>(
+      0, std::min<std::int64_t>(batch_size_, config_.max_iterations - planned_));
+  views_.push_back(v);
+  return views_.back();
+}
+
+const BatchView& RrtKernel::view(std::int64_t batch) const {
+  const std::int64_t k = views_.empty() ? -1 : batch - views_.front().batch;
+  if (k < 0 || k >= static_cast<std::int64_t>(views_.size()))
+    throw std::logic_error("RrtKernel: batch " + std::to_string(batch) + " is not in flight");
+  return views_[static_cast<std::size_t>(k)];
 }
 
 bool RrtKernel::same_filter_cell(const Config& a, const Config& b) const {
@@ -78,9 +104,11 @@ std::vector<Candidate> RrtKernel::draw_batch(int* drawn) {
       ++stats_.filtered_samples;
       continue;
     }
+    c.batch = next_draw_;
     c.index = static_cast<int>(batch.size());
     batch.push_back(std::move(c));
   }
+  ++next_draw_;
   return batch;
 }
 
@@ -91,17 +119,19 @@ void RrtKernel::steer(Candidate& c, int nearest) {
 }
 
 void RrtKernel::deduplicate(std::vector<Candidate>& batch) {
-  if (batch_size_ <= 1) return;
-  for (std::size_t i = 0; i < batch.size(); ++i) {
-    if (!batch[i].alive) continue;
-    for (std::size_t j = 0; j < i; ++j) {
-      if (batch[j].alive && same_filter_cell(batch[j].x_new, batch[i].x_new)) {
-        batch[i].alive = false;
-        ++stats_.deduplicated;
-        break;
-      }
+  for (std::size_t i = 0; i < batch.size(); ++i) deduplicate_one(batch, i, batch[i]);
+}
+
+int RrtKernel::deduplicate_one(const std::vector<Candidate>& earlier, std::size_t n, Candidate& c) {
+  if (batch_size_ <= 1 || !c.alive) return 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (earlier[j].alive && same_filter_cell(earlier[j].x_new, c.x_new)) {
+      c.alive = false;
+      ++stats_.deduplicated;
+      return static_cast<int>(j + 1);
     }
   }
+  return static_cast<int>(n);
 }
 
 void RrtKernel::set_near(Candidate& c, std::vector<int> near) {
@@ -110,7 +140,7 @@ void RrtKernel::set_near(Candidate& c, std::vector<int> near) {
   for (int k : c.near) c.near_distance.push_back((tree_.q(k) - c.x_new).norm());
 }
 
-void RrtKernel::choose_parent(Candidate& c, const MotionCheck& free) {
+std::vector<ParentOption> RrtKernel::parent_options(const Candidate& c) const {
   std::vector<std::pair<double, int>> order;
   bool has_nearest = false;
   for (std::size_t k = 0; k < c.near.size(); ++k) {
@@ -120,11 +150,24 @@ void RrtKernel::choose_parent(Candidate& c, const MotionCheck& free) {
   if (!has_nearest)
     order.emplace_back(tree_.cost(c.nearest) + (tree_.q(c.nearest) - c.x_new).norm(), c.nearest);
   std::sort(order.begin(), order.end());
+  std::vector<ParentOption> options;
   for (const auto& [cost, id] : order) {
-    // x_nearest's motion was checked in step 4.
-    if (id == c.nearest || free(tree_.q(id), c.x_new)) {
-      c.parent = id;
-      c.cost = cost;
+    // x_nearest's motion was checked in step 4: the search never goes past it.
+    options.push_back({cost, id, id == c.nearest});
+    if (id == c.nearest) break;
+  }
+  return options;
+}
+
+void RrtKernel::take_parent(Candidate& c, const ParentOption& parent) const {
+  c.parent = parent.id;
+  c.cost = parent.cost;
+}
+
+void RrtKernel::choose_parent(Candidate& c, const MotionCheck& free) {
+  for (const ParentOption& o : parent_options(c)) {
+    if (o.known_free || free(tree_.q(o.id), c.x_new)) {
+      take_parent(c, o);
       return;
     }
   }
@@ -148,11 +191,25 @@ void RrtKernel::propose_rewires(Candidate& c, const MotionCheck& free) {
 }
 
 int RrtKernel::add_node(Candidate& c) {
+  if (capacity_ > 0 && tree_.size() >= capacity_) {
+    memory_full_ = true;  // the Exploration Tree Memory holds no more nodes
+    return -1;
+  }
+  // An earlier commit of this batch may have rewired the parent's branch since choose_parent:
+  // the cost is the parent's as it is now. (Bit-identical to c.cost when nothing changed: the
+  // edge is computed as parent_options computed it.)
+  c.cost = tree_.cost(c.parent) + (tree_.q(c.parent) - c.x_new).norm();
   c.node = tree_.add(c.x_new, c.parent, c.cost);
   return c.node;
 }
 
 int RrtKernel::apply_rewires(Candidate& c) {
+  // The commit protocol's conflict set is per batch: among one batch's rewires of a node only
+  // the earliest valid one commits (the others are discarded, not re-run).
+  if (c.batch != rewired_batch_) {
+    rewired_.clear();
+    rewired_batch_ = c.batch;
+  }
   int updated = 0;
   for (int k : c.rewires) {
     const double d = (tree_.q(k) - c.x_new).norm();
@@ -175,14 +232,16 @@ bool RrtKernel::near_goal(const Candidate& c) const {
 void RrtKernel::connect_goal(Candidate& c, bool motion_free) {
   if (!motion_free) return;
   goal_nodes_.push_back(c.node);
-  if (first_solution_ < 0) first_solution_ = stats_.iterations;
+  if (first_solution_ < 0) first_solution_ = samples_begun();
 }
 
 void RrtKernel::end_batch(int drawn, std::int64_t sat_before, std::int64_t dist_before,
                           bool record) {
+  const std::int64_t batch = views_.empty() ? stats_.batches - 1 : views_.front().batch;
+  if (!views_.empty()) views_.pop_front();
   if (record) {
-    stats_.per_batch.push_back({stats_.batches - 1, drawn, stats_.sat_tests - sat_before,
-                                stats_.distance_evals - dist_before});
+    stats_.per_batch.push_back(
+        {batch, drawn, stats_.sat_tests - sat_before, stats_.distance_evals - dist_before});
   }
 }
 

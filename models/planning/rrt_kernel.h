@@ -24,10 +24,26 @@
 //      earliest commits, the rest are discarded), one that is now an ancestor of x_new, or one
 //      whose gain is gone; then connect_goal (within goal_tolerance, over a free motion).
 // With N = 1 every step reduces to sequential RRT*. The search stops after the first solution
-// plus refine_iterations samples, at max_iterations, when the caller reports a full memory, or
-// when the task has run planner.time_limit_s of host time (the one condition that depends on the
-// host: a task that ends `time_limit` is not reproducible, and its report says so).
+// plus refine_iterations samples, at max_iterations, when the caller reports a full memory (or
+// a node would exceed planner.tree_capacity, the Exploration Tree Memory), or when the task has
+// run planner.time_limit_s of host time (the one condition that depends on the host: a task
+// that ends `time_limit` is not reproducible, and its report says so).
+//
+// Speculative batches (Sec. III-B2; D = planner.speculation_depth). A batch k has a front,
+// begin_batch (r_near and the index's level from the tree size) and steps 1-4 and set_near, and
+// a back, steps 5 (choose_parent, rewires) and 6. The order that defines the plan is:
+//   for k = 0, 1, ...: front(k), then back(k - D + 1) if k - D + 1 >= 0;
+//   once finished() stops new fronts, the backs of the batches still in flight, oldest first
+//   (none after a full memory: those batches are discarded, their samples stay counted).
+// So front(k) sees the tree as committed through batch k - D: the nodes below
+// BatchView::visible, the tree size when it began (positions never change, so that is all a
+// front reads). back(j) runs on the tree as committed through j - 1, with current costs; a
+// node's cost is its parent's cost at commit plus the edge, and apply_rewires re-validates each
+// rewire. D = 1 is the barrier: every batch sees every earlier commit. finished() counts the
+// samples of every batch begun, and a first solution is stamped with that count, so neither
+// depends on when a front's samples are actually drawn.
 #include <chrono>
+#include <deque>
 #include <functional>
 #include <unordered_set>
 #include <vector>
@@ -40,7 +56,8 @@
 namespace scalempa {
 
 struct Candidate {
-  int index = 0;  // position in the batch (commit order)
+  std::int64_t batch = 0;  // the batch that drew it
+  int index = 0;           // position in the batch (commit order)
   Config x_rand;
   int nearest = -1;
   Config x_new;
@@ -56,6 +73,20 @@ struct Candidate {
 // Collision check of the motion from -> to (the caller's checker, timed or not).
 using MotionCheck = std::function<bool(const Config& from, const Config& to)>;
 
+// What a batch's front sees, fixed by begin_batch.
+struct BatchView {
+  std::int64_t batch = 0;
+  int visible = 1;    // nodes 0 .. visible - 1: the tree as committed through batch - D
+  double radius = 0;  // r_near for a tree of `visible` nodes
+};
+
+// One possible parent of x_new, in choose_parent's order.
+struct ParentOption {
+  double cost = 0;  // cost-to-come of x_new through it
+  int id = -1;
+  bool known_free = false;  // x_nearest: its motion was checked in step 4
+};
+
 class RrtKernel {
  public:
   RrtKernel(const PlannerConfig& config, const Robot& robot, const Task& task, int batch_size,
@@ -64,31 +95,48 @@ class RrtKernel {
   const ExplorationTree& tree() const { return tree_; }
   const Task& task() const { return task_; }
   int batch_size() const { return batch_size_; }
+  int speculation_depth() const { return depth_; }
+  // No new batch may begin (the ones in flight may still commit, unless memory_full()).
   bool finished() const;
+  bool memory_full() const { return memory_full_; }
   void report_memory_full() { memory_full_ = true; }
 
-  // Starts a batch: fixes r_near for it from the tree size.
-  void begin_batch();
-  // Step 1. Returns the accepted samples; `drawn` gets how many were drawn.
+  // Front. Starts the next batch (called once batch - D is committed, before any of its
+  // lookups): its view, r_near from the tree size.
+  const BatchView& begin_batch();
+  // The view of a batch begun and not yet ended (end_batch).
+  const BatchView& view(std::int64_t batch) const;
+  // r_near of the latest batch begun.
+  double near_radius() const { return views_.empty() ? 0.0 : views_.back().radius; }
+  // Step 1 for the next batch to draw (batches draw in the order they began). Returns the
+  // accepted samples; `drawn` gets how many were drawn.
   std::vector<Candidate> draw_batch(int* drawn);
-  // Step 2, given the nearest node the index found.
+  // Step 2, given the nearest node the index found (among the batch's visible nodes).
   void steer(Candidate& c, int nearest);
-  // Step 3.
+  // Step 3 for a whole batch, in sample order.
   void deduplicate(std::vector<Candidate>& batch);
-  // Step 5.
-  double near_radius() const { return radius_; }
+  // Step 3 for one candidate, given the batch's candidates before it (in sample order, already
+  // deduplicated; the first n of `earlier`): drops it if an earlier surviving x_new is in its
+  // cell. Returns the number of earlier candidates compared.
+  int deduplicate_one(const std::vector<Candidate>& earlier, std::size_t n, Candidate& c);
   void set_near(Candidate& c, std::vector<int> near);
+  // Back. Step 5: the parent is the first option whose motion is free (choose_parent), given
+  // the options in cost order (ties by id); options after x_nearest are never needed.
+  std::vector<ParentOption> parent_options(const Candidate& c) const;
+  void take_parent(Candidate& c, const ParentOption& parent) const;
   void choose_parent(Candidate& c, const MotionCheck& free);
   // The x_near that would gain through x_new (after choose_parent), before any collision check.
   std::vector<int> rewire_gains(const Candidate& c) const;
   void propose_rewires(Candidate& c, const MotionCheck& free);
-  // Step 6.
+  // Step 6. Adds x_new (cost: its parent's current cost plus the edge) and returns its id, or -1
+  // if the tree is at planner.tree_capacity (the task then ends memory_full).
   int add_node(Candidate& c);
   // Returns the number of nodes whose cost changed (the rewired nodes and their subtrees).
   int apply_rewires(Candidate& c);
   // True if x_new is within goal tolerance (a motion check to the goal is then needed).
   bool near_goal(const Candidate& c) const;
   void connect_goal(Candidate& c, bool motion_free);
+  // Ends the oldest batch in flight (after its back, or when it is discarded).
   void end_batch(int drawn, std::int64_t sat_before, std::int64_t dist_before, bool record);
 
   // The result over the final tree (the best goal connection, rewiring included).
@@ -96,6 +144,7 @@ class RrtKernel {
 
  private:
   bool same_filter_cell(const Config& a, const Config& b) const;
+  std::int64_t samples_begun() const;
 
   PlannerConfig config_;
   const Robot& robot_;
@@ -106,9 +155,15 @@ class RrtKernel {
   SampleStream stream_;
   Config origin_;
   double filter_cell_;
-  double radius_ = 0;
+  int depth_;
+  int capacity_;
+  std::deque<BatchView> views_;  // batches begun and not yet ended, oldest first
+  std::int64_t next_batch_ = 0;  // the next batch to begin
+  std::int64_t next_draw_ = 0;   // the next batch to draw
+  std::int64_t planned_ = 0;     // samples of every batch begun (what finished() counts)
   std::vector<int> goal_nodes_;
-  std::unordered_set<int> rewired_;
+  std::unordered_set<int> rewired_;  // nodes rewired by batch rewired_batch_
+  std::int64_t rewired_batch_ = -1;
   std::int64_t first_solution_ = -1;
   bool memory_full_ = false;
   std::chrono::steady_clock::time_point deadline_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 
 #include "models/planning/index/brute_force_index.h"
 #include "models/planning/rrt_kernel.h"
@@ -40,49 +41,74 @@ PlanResult RrtStarPlanner::plan(const Task& task, const PlanOptions& options) {
     return checker->motion_free(a, b, st);
   };
   const ExplorationTree& tree = k.tree();
+  const int depth = k.speculation_depth();
 
-  while (!k.finished()) {
-    const std::int64_t sat_before = st.sat_tests;
-    const std::int64_t dist_before = st.distance_evals;
-    index->begin_batch(st);
-    k.begin_batch();
+  // A batch between its front and its back (see rrt_kernel.h for the order).
+  struct InFlight {
+    std::vector<Candidate> batch;
     int drawn = 0;
-    std::vector<Candidate> batch = k.draw_batch(&drawn);
-    for (Candidate& c : batch) {
-      const int nearest = index->nearest(c.x_rand, st);
-      if (options.nn_check) {
-        PlanStats unseen;  // the check is not the planner's work
-        const double exact =
-            (tree.q(BruteForceIndex(tree).nearest(c.x_rand, unseen)) - c.x_rand).norm();
-        const double found = (tree.q(nearest) - c.x_rand).norm();
-        ++st.nn_checked;
-        if (found <= exact + 1e-12) ++st.nn_exact;
-        st.nn_distance_increase.add(exact > 0 ? (found - exact) / exact : 0.0);
+    std::int64_t sat_before = 0, dist_before = 0;
+  };
+  std::deque<InFlight> in_flight;
+  std::vector<int> near;
+  for (;;) {
+    const bool more = !k.finished();
+    if (more) {
+      // Front: against the tree as committed through this batch - D, which is the whole tree
+      // now (the backs of the D - 1 batches before it have not run yet).
+      InFlight f;
+      f.sat_before = st.sat_tests;
+      f.dist_before = st.distance_evals;
+      index->begin_batch(st);
+      k.begin_batch();
+      f.batch = k.draw_batch(&f.drawn);
+      for (Candidate& c : f.batch) {
+        const int nearest = index->nearest(c.x_rand, st);
+        if (options.nn_check) {
+          PlanStats unseen;  // the check is not the planner's work
+          const double exact =
+              (tree.q(BruteForceIndex(tree).nearest(c.x_rand, unseen)) - c.x_rand).norm();
+          const double found = (tree.q(nearest) - c.x_rand).norm();
+          ++st.nn_checked;
+          if (found <= exact + 1e-12) ++st.nn_exact;
+          st.nn_distance_increase.add(exact > 0 ? (found - exact) / exact : 0.0);
+        }
+        k.steer(c, nearest);
       }
-      k.steer(c, nearest);
+      k.deduplicate(f.batch);
+      for (Candidate& c : f.batch) {
+        if (c.alive && !free(tree.q(c.nearest), c.x_new)) c.alive = false;
+      }
+      for (Candidate& c : f.batch) {
+        if (!c.alive) continue;
+        index->near(c.x_new, k.near_radius(), near, st);
+        k.set_near(c, near);
+      }
+      in_flight.push_back(std::move(f));
     }
-    k.deduplicate(batch);
-    for (Candidate& c : batch) {
-      if (c.alive && !free(tree.q(c.nearest), c.x_new)) c.alive = false;
-    }
-    std::vector<int> near;
-    for (Candidate& c : batch) {
+    if (in_flight.empty()) break;
+    if (more && static_cast<int>(in_flight.size()) < depth) continue;
+    // A full memory discards the batches still in flight (their samples stay counted).
+    if (k.memory_full()) break;
+    // Back of the oldest batch: on the tree as committed through the batch before it.
+    InFlight& b = in_flight.front();
+    for (Candidate& c : b.batch) {
       if (!c.alive) continue;
-      index->near(c.x_new, k.near_radius(), near, st);
-      k.set_near(c, near);
       k.choose_parent(c, free);
       k.propose_rewires(c, free);
     }
-    for (Candidate& c : batch) {
+    for (Candidate& c : b.batch) {
       if (!c.alive) continue;
-      if (!index->insert(k.add_node(c), st)) {
+      const int id = k.add_node(c);
+      if (id < 0 || !index->insert(id, st)) {
         k.report_memory_full();
         break;
       }
       k.apply_rewires(c);
       if (k.near_goal(c)) k.connect_goal(c, free(c.x_new, task.goal));
     }
-    k.end_batch(drawn, sat_before, dist_before, options.record_batches);
+    k.end_batch(b.drawn, b.sat_before, b.dist_before, options.record_batches);
+    in_flight.pop_front();
   }
   index->finish(st);
   checker->finish(st);

@@ -15,8 +15,10 @@ struct BatchStart {
 };
 
 // A job for a Neighbor Search lane: the nearest node to c.x_rand (from Sampling; `batch_size`
-// samples are in the batch, which deduplication waits for), or X_near of c.x_new (from Collision
-// Check once the extension is free).
+// samples are in the batch, which deduplication releases in sample order), or X_near of c.x_new
+// (from Collision Check once the extension is free). The candidate carries its batch
+// (c.batch): with speculation several batches are in flight, each searching its own view of the
+// tree (RrtKernel::view).
 struct SearchJob {
   enum Kind { kNearest, kNeighborhood } kind = kNearest;
   Candidate candidate;
@@ -24,7 +26,9 @@ struct SearchJob {
 };
 
 // A message to Tree Refinement: the batch header (`count` samples accepted), a candidate with its
-// neighbourhood ready, or a candidate dropped (deduplication or a colliding extension).
+// neighbourhood ready, or a candidate dropped (deduplication or a colliding extension). A
+// candidate's batch is candidate.batch; headers come in batch order (Sampling serves the
+// BatchStarts in order).
 struct RefineMessage {
   enum Kind { kBatch, kReady, kDropped } kind = kReady;
   Candidate candidate;

@@ -15,8 +15,10 @@ class NoGridEngine : public GridEngineIf {
 
   ModuleDesign inventory() const override { return {"neighbor_search", "", {}, {}, {}}; }
   void begin_batch() override {}
-  int nearest(const Config&, int*) override { throw std::logic_error(lookup_error()); }
-  std::vector<int> neighborhood(const Config&, double, int*) override {
+  int nearest(const Config&, std::int64_t, int*) override {
+    throw std::logic_error(lookup_error());
+  }
+  std::vector<int> neighborhood(const Config&, double, std::int64_t, int*) override {
     throw std::logic_error(lookup_error());
   }
   bool insert(int) override { return true; }

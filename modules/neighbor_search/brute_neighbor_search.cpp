@@ -15,12 +15,14 @@ class BruteNeighborSearch : public NeighborSearchModule {
     TaskContext& t = task();
     const Candidate& c = job.candidate;
     BruteForceIndex index(t.kernel.tree());
+    // The batch sees the nodes committed before it began (later ones may be in the memory).
+    const BatchView& view = t.kernel.view(c.batch);
     Found f;
-    f.candidates = t.kernel.tree().size();
+    f.candidates = view.visible;
     if (job.kind == SearchJob::kNearest) {
-      f.nearest = index.nearest(c.x_rand, t.stats);
+      f.nearest = index.nearest(c.x_rand, view.visible, t.stats);
     } else {
-      index.near(c.x_new, t.kernel.near_radius(), f.near, t.stats);
+      index.near(c.x_new, view.radius, view.visible, f.near, t.stats);
     }
     return f;
   }

@@ -13,9 +13,10 @@ class GridNeighborSearch : public NeighborSearchModule {
     const Candidate& c = job.candidate;
     Found f;
     if (job.kind == SearchJob::kNearest) {
-      f.nearest = engine->nearest(c.x_rand, &f.candidates);
+      f.nearest = engine->nearest(c.x_rand, c.batch, &f.candidates);
     } else {
-      f.near = engine->neighborhood(c.x_new, task().kernel.near_radius(), &f.candidates);
+      const double r = task().kernel.view(c.batch).radius;
+      f.near = engine->neighborhood(c.x_new, r, c.batch, &f.candidates);
     }
     return f;
   }

@@ -1,6 +1,7 @@
 #define SC_INCLUDE_DYNAMIC_PROCESSES
 #include "modules/tree_refinement/tree_refinement_module.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/grid/hash_grid.h"
@@ -32,13 +33,15 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
 ModuleDesign TreeRefinementModule::inventory() const {
   const int config_bits = ctx_.arch.max_dof * kWord;
   const int lc = ctx_.arch.memories.multires_hash_grid.local_capacity;
-  const std::int64_t N = ctx_.planner.samples_per_batch;  // the batch buffer's candidates
+  // The batch buffer's candidates: N for each of the D batches in flight.
+  const std::int64_t N = static_cast<std::int64_t>(ctx_.planner.samples_per_batch) *
+                         ctx_.arch.tree_refinement.speculation_depth;
   const int cost_units = ctx_.arch.tree_refinement.cost_units;
   ModuleDesign m{"tree_refinement", "cost units, batch buffer, tree-update logic", {}, {}, {}};
   m.parts.push_back({"cost adders", Primitive::kAdder, cost_units});
   m.parts.push_back({"cost comparators", Primitive::kComparator, cost_units});
   m.parts.push_back({"parent / cost registers", Primitive::kRegisterBit, 2 * 32 + kIdBits});
-  // The batch buffer: N candidates, each x_new, x_nearest, its cost and its neighbour list
+  // The batch buffer: D x N candidates, each x_new, x_nearest, its cost and its neighbour list
   // (2 x local_capacity IDs with their costs).
   m.parts.push_back({"batch buffer", Primitive::kFifoBit,
                      N * (config_bits + kIdBits + 32 + 2 * lc * (kIdBits + 32))});
@@ -47,48 +50,104 @@ ModuleDesign TreeRefinementModule::inventory() const {
 
 void TreeRefinementModule::start_task(TaskContext& t) {
   TreeRefinementIf::start_task(t);
+  headers_ = 0;
   task_start_.notify(sc_core::SC_ZERO_TIME);
 }
 
 void TreeRefinementModule::input_thread() {
   for (;;) {
-    buffer_.push_back(refinement->read());
+    RefineMessage m = refinement->read();
+    // Sampling answers BatchStarts in order, so headers arrive in batch order; a candidate
+    // carries its batch.
+    const std::int64_t batch = m.kind == RefineMessage::kBatch ? headers_++ : m.candidate.batch;
+    BatchBuffer& b = batches_[batch];
+    if (m.kind == RefineMessage::kBatch) {
+      b.header = true;
+      b.count = m.count;
+      b.drawn = m.drawn;
+    } else {
+      b.messages.push_back(std::move(m));
+    }
     buffered_.notify(sc_core::SC_ZERO_TIME);
   }
 }
 
-RefineMessage TreeRefinementModule::next_message() {
-  while (buffer_.empty()) sc_core::wait(buffered_);
-  const RefineMessage m = buffer_.front();
-  buffer_.pop_front();
+RefineMessage TreeRefinementModule::next_message(BatchBuffer& b) {
+  while (b.messages.empty()) sc_core::wait(buffered_);
+  RefineMessage m = std::move(b.messages.front());
+  b.messages.pop_front();
   return m;
+}
+
+int TreeRefinementModule::issue(const std::pair<Config, Config>& motion) {
+  const int tag = next_tag_++;
+  cc_requests->write({motion.first, motion.second, tag});
+  ++outstanding_;
+  return tag;
+}
+
+void TreeRefinementModule::take_response() {
+  const MotionResponse r = cc_responses->read();
+  --outstanding_;
+  if (abandoned_.erase(r.tag) == 0) responses_[r.tag] = r.free;
 }
 
 std::vector<bool> TreeRefinementModule::check(
     const std::vector<std::pair<Config, Config>>& motions) {
-  const int credits = max_in_flight_;
   std::vector<int> tags;
   std::vector<bool> result(motions.size(), false);
-  std::size_t issued = 0, done = 0;
-  int outstanding = 0;
+  std::size_t done = 0;
   while (done < motions.size()) {
-    while (issued < motions.size() && outstanding < credits) {
-      const int tag = next_tag_++;
-      tags.push_back(tag);
-      cc_requests->write({motions[issued].first, motions[issued].second, tag});
-      ++issued;
-      ++outstanding;
+    while (tags.size() < motions.size() && outstanding_ < max_in_flight_)
+      tags.push_back(issue(motions[tags.size()]));
+    const auto r = responses_.find(tags[done]);
+    if (r == responses_.end()) {
+      take_response();
+      continue;
     }
-    const MotionResponse r = cc_responses->read();
-    responses_[r.tag] = r.free;
-    --outstanding;
-    while (done < motions.size() && responses_.count(tags[done])) {
-      result[done] = responses_[tags[done]];
-      responses_.erase(tags[done]);
-      ++done;
-    }
+    result[done++] = r->second;
+    responses_.erase(r);
   }
   return result;
+}
+
+std::size_t TreeRefinementModule::first_free(
+    const std::vector<std::pair<Config, Config>>& motions) {
+  std::vector<int> tags;
+  std::size_t decided = 0;  // motions before it are known to collide
+  while (decided < motions.size()) {
+    // The verdict first: a credit freed by the parent's own response must not issue a check
+    // past it (with one credit this is the serial search exactly).
+    const auto r = decided < tags.size() ? responses_.find(tags[decided]) : responses_.end();
+    if (r != responses_.end()) {
+      const bool free = r->second;
+      responses_.erase(r);
+      if (free) break;
+      ++decided;
+      continue;
+    }
+    if (tags.size() < motions.size() && outstanding_ < max_in_flight_) {
+      tags.push_back(issue(motions[tags.size()]));
+      continue;
+    }
+    take_response();
+  }
+  // Checks issued past the parent are speculative: the software planner, checking one by one,
+  // never makes them. Counted apart, so motions_checked stays the planner's.
+  const std::size_t needed = std::min(decided + 1, motions.size());
+  for (std::size_t i = needed; i < tags.size(); ++i) {
+    if (responses_.erase(tags[i]) == 0) abandoned_.insert(tags[i]);
+  }
+  const auto speculative = static_cast<std::int64_t>(tags.size() - needed);
+  task().stats.speculative_motions += speculative;
+  task().stats.motions_checked -= speculative;
+  return decided;
+}
+
+void TreeRefinementModule::drain_checks() {
+  while (outstanding_ > 0) take_response();
+  abandoned_.clear();
+  responses_.clear();
 }
 
 void TreeRefinementModule::refine(Candidate& c) {
@@ -103,13 +162,18 @@ void TreeRefinementModule::refine(Candidate& c) {
   actions_.count(cost_add_, 2 * k);
   actions_.count(cost_compare_, static_cast<std::int64_t>(k) * log_k + k);
   unit_->work(ctx_.clock, 1 + (k + width - 1) / width + (k * log_k + width - 1) / width);
-  // -> bool: a vector<bool> element is a proxy into the temporary vector.
-  t.kernel.choose_parent(c, [this](const Config& a, const Config& b) -> bool {
-    return check({{a, b}})[0];
-  });
+  // The parent: the options cheaper than x_nearest (whose motion is known free) are checked
+  // together, and the first free one in cost order is the kernel's choice.
+  const std::vector<ParentOption> options = t.kernel.parent_options(c);
+  std::vector<std::pair<Config, Config>> motions;
+  for (const ParentOption& o : options) {
+    if (o.known_free) break;
+    motions.emplace_back(t.kernel.tree().q(o.id), c.x_new);
+  }
+  t.kernel.take_parent(c, options[first_free(motions)]);
   const std::vector<int> gains = t.kernel.rewire_gains(c);
   unit_->work(ctx_.clock, 1 + (k + width - 1) / width);
-  std::vector<std::pair<Config, Config>> motions;
+  motions.clear();
   for (int id : gains) motions.emplace_back(c.x_new, t.kernel.tree().q(id));
   const std::vector<bool> free = check(motions);
   c.rewires.clear();
@@ -125,6 +189,7 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
   for (Candidate& c : batch) {
     if (!c.alive) continue;
     const int id = t.kernel.add_node(c);
+    if (id < 0) break;  // the Exploration Tree Memory is full (the kernel ends the task)
     tree_memory.access(ctx_.clock, 0, 1, false, true);
     if (!engine->insert(id)) {
       t.kernel.report_memory_full();
@@ -141,35 +206,55 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
   ctx_.trace.record("tree_refinement", "tree-update", "commit", t0, ctx_.clock.now());
 }
 
+bool TreeRefinementModule::start_batch() {
+  TaskContext& t = task();
+  if (t.kernel.finished()) return false;
+  BatchBuffer& b = batches_[t.batch_index];
+  b.start = ctx_.clock.now();
+  b.sat_before = t.stats.sat_tests;
+  b.dist_before = t.stats.distance_evals;
+  ctx_.trace.set_context(t.task.id, t.batch_index);
+  engine->begin_batch();
+  t.kernel.begin_batch();
+  go->write({t.batch_index});
+  ++t.batch_index;
+  return true;
+}
+
+void TreeRefinementModule::back(std::int64_t batch, bool discard) {
+  TaskContext& t = task();
+  BatchBuffer& b = batches_[batch];
+  while (!b.header) sc_core::wait(buffered_);
+  ctx_.trace.set_context(t.task.id, batch);
+  // The batch buffer, in sample order: a candidate stays where its sample was drawn.
+  std::vector<Candidate> candidates(static_cast<std::size_t>(b.count));
+  for (int processed = 0; processed < b.count; ++processed) {
+    RefineMessage m = next_message(b);
+    Candidate& slot = candidates[static_cast<std::size_t>(m.candidate.index)];
+    slot = std::move(m.candidate);
+    if (!discard && m.kind == RefineMessage::kReady) refine(slot);
+  }
+  if (!discard) commit(candidates);
+  t.kernel.end_batch(b.drawn, b.sat_before, b.dist_before, false);
+  t.batch_cycles.add(ctx_.clock.now() - b.start);
+  batches_.erase(batch);
+}
+
 void TreeRefinementModule::control_thread() {
   for (;;) {
     sc_core::wait(task_start_);
     TaskContext& t = task();
     // The root goes into the node grid first (unless a memory already ended the task).
     if (!t.kernel.finished() && !engine->insert(0)) t.kernel.report_memory_full();
-    std::vector<Candidate> batch;
-    while (!t.kernel.finished()) {
-      const std::int64_t t0 = ctx_.clock.now();
-      const std::int64_t sat_before = t.stats.sat_tests;
-      const std::int64_t dist_before = t.stats.distance_evals;
-      ctx_.trace.set_context(t.task.id, t.batch_index);
-      engine->begin_batch();
-      t.kernel.begin_batch();
-      go->write({t.batch_index});
-      const RefineMessage header = next_message();
-      // The batch buffer, in sample order: a candidate stays where its sample was drawn.
-      batch.assign(static_cast<std::size_t>(header.count), Candidate{});
-      for (int processed = 0; processed < header.count; ++processed) {
-        RefineMessage m = next_message();
-        Candidate& slot = batch[static_cast<std::size_t>(m.candidate.index)];
-        slot = std::move(m.candidate);
-        if (m.kind == RefineMessage::kReady) refine(slot);
-      }
-      commit(batch);
-      t.kernel.end_batch(header.drawn, sat_before, dist_before, false);
-      t.batch_cycles.add(ctx_.clock.now() - t0);
-      ++t.batch_index;
+    const int depth = t.kernel.speculation_depth();
+    while (t.batch_index < depth && start_batch()) {
     }
+    // Commit the oldest batch, then start the one D later: the kernel's order.
+    for (std::int64_t oldest = 0; oldest < t.batch_index; ++oldest) {
+      back(oldest, t.kernel.memory_full());
+      start_batch();
+    }
+    drain_checks();
     task_done_.notify(sc_core::SC_ZERO_TIME);
   }
 }

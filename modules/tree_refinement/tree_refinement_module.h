@@ -1,13 +1,19 @@
 #pragma once
-// The Tree Refinement Module and the tree-update logic. Neighbour lists arrive in any order and
-// wait in a batch buffer (N entries); each candidate gets its parent (cost-to-come over X_near,
-// then collision checks in cost order until one is free) and its speculative rewires (all gaining
-// x_near checked at once, at most as many in flight as the response FIFO holds). When the whole
-// batch is in, the tree-update logic commits it in sample order: node write, insertion into every
-// grid level, the rewires that survive the commit protocol with their cost propagation, and the
-// goal connection. Then the next batch may start: this module also paces the batches.
+// The Tree Refinement Module and the tree-update logic. It keeps up to D batches in flight
+// (architecture.tree_refinement.speculation_depth, Sec. III-B2): it starts batches 0 .. D - 1,
+// and after committing batch j it starts batch j + D, then commits batch j + 1, the order the
+// kernel defines (models/planning/rrt_kernel.h), so the Sampling, Neighbor Search and Collision
+// Check work of later batches overlaps the commits of earlier ones. Neighbour lists arrive in
+// any order and wait in a batch buffer per batch (D x N entries). A batch's back runs once the
+// one before it is committed: each candidate gets its parent (the options in cost order, their
+// motion checks issued together, up to the credit limit, and the first free one taken) and its
+// speculative rewires (all gaining x_near checked at once); then the tree-update logic commits
+// the batch in sample order: node write, insertion into every grid level, the rewires that
+// survive the commit protocol with their cost propagation, and the goal connection.
+#include <cstdint>
 #include <deque>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "modules/tree_refinement/tree_refinement_if.h"
@@ -24,17 +30,43 @@ class TreeRefinementModule : public TreeRefinementIf {
   const sc_core::sc_event& task_done() const override { return task_done_; }
 
  private:
+  // One batch in flight: its header and the messages about its candidates, as they arrive.
+  struct BatchBuffer {
+    bool header = false;
+    int count = 0;  // samples accepted
+    int drawn = 0;  // samples drawn
+    std::deque<RefineMessage> messages;
+    std::int64_t start = 0;  // the cycle it was started
+    std::int64_t sat_before = 0, dist_before = 0;
+  };
+
   void input_thread();
   void control_thread();
-  RefineMessage next_message();
+  // Starts the next batch unless the kernel is finished; false if it did not.
+  bool start_batch();
+  // The back of batch `batch` (refine and commit), or, after a full memory, its discard (its
+  // messages are still awaited, so no work of this task is left when the next one starts).
+  void back(std::int64_t batch, bool discard);
+  RefineMessage next_message(BatchBuffer& b);
   void refine(Candidate& c);
   void commit(std::vector<Candidate>& batch);
-  // Collision checks through Collision Check; results in the order of `motions`.
-  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions);
 
-  std::deque<RefineMessage> buffer_;
+  // Collision checks through Collision Check, at most max_in_flight_ outstanding. Results of
+  // `check` are in the order of `motions`; `first_free` returns the index of the first free
+  // motion (motions.size() if none), issuing ahead of it speculatively.
+  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions);
+  std::size_t first_free(const std::vector<std::pair<Config, Config>>& motions);
+  int issue(const std::pair<Config, Config>& motion);
+  void take_response();
+  // Waits for the responses of abandoned checks (before the task ends).
+  void drain_checks();
+
+  std::map<std::int64_t, BatchBuffer> batches_;
+  std::int64_t headers_ = 0;  // batch headers received this task
   sc_core::sc_event buffered_, task_start_, task_done_;
   std::map<int, bool> responses_;
+  std::set<int> abandoned_;  // speculative checks issued past the parent, still outstanding
+  int outstanding_ = 0;
   int next_tag_ = 0;
   int max_in_flight_;
   UnitActivity* unit_;

@@ -152,13 +152,15 @@ TEST_F(BadInput, PlannerTimeLimit) {
                   {"planner.time_limit_s"});
   expect_rejected({"check-config", config("drone"), "--set", "planner.time_limit_s=abc"},
                   {"planner.time_limit_s"});
-  // A task that never reaches the goal stops at the limit.
+  // A task that never reaches the goal stops at the limit (with a tree memory large enough that
+  // the limit comes first).
   const Args args = {"plan",      config("drone"),
                      "--set",     "workload.tasks=1",
                      "--set",     "planner.max_iterations=10000000",
                      "--set",     "planner.goal_bias=0",
                      "--set",     "planner.goal_tolerance=1e-9",
                      "--set",     "planner.time_limit_s=0.5",
+                     "--set",     "architecture.memories.exploration_tree.nodes=16777216",
                      "--planner", "tree",
                      "--report",  path("r.json")};
   const ProcResult r = expect_clean(args, {"r.json"}, {}, kFewSeconds, "r.json");

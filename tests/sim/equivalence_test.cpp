@@ -1,7 +1,7 @@
 // Functional equivalence: the timed model plans exactly what the untimed software grid planner
-// plans, for every robot, with batches of 1, 2 (default) and 4 samples and with the brute-force
-// variants of Collision Check and Neighbor Search. Success, termination, path, path cost, nodes,
-// iterations and the whole final tree must match bit for bit.
+// plans, for every robot, with batches of 1, 2 (default) and 4 samples, with the brute-force
+// variants of Collision Check and Neighbor Search, and at speculation depths 1, 2 and 4. Success,
+// termination, path, path cost, nodes, iterations and the whole final tree must match bit for bit.
 #include <string>
 #include <tuple>
 #include <vector>
@@ -48,8 +48,10 @@ TEST_P(EquivalenceTest, SimulatedPlanEqualsSoftwarePlan) {
     overrides["workload.workspace"] = "80";
     overrides["workload.obstacles"] = "20";
   }
-  const RunConfig config = load_config(robot == "drone80" ? "drone" : robot, overrides,
-                                       robot.rfind("drone", 0) == 0 ? 4 : 3);
+  // Baxter's first three tasks fill the 4,096-node tree memory unsolved at one sample per
+  // batch; its fourth and fifth solve.
+  const int tasks = robot.rfind("drone", 0) == 0 ? 4 : robot == "baxter" ? 5 : 3;
+  const RunConfig config = load_config(robot == "drone80" ? "drone" : robot, overrides, tasks);
   const Workload workload = make_workload(config);
   const SimRunResult sim = run_sim(config, workload);
   ASSERT_FALSE(sim.deadlock) << sim.deadlock_report;
@@ -77,16 +79,79 @@ INSTANTIATE_TEST_SUITE_P(AllRobots, EquivalenceTest,
                                           testing::Range(0, 6)),
                          param_name);
 
+// Speculative batches (architecture.tree_refinement.speculation_depth D): the model overlaps a
+// batch's sampling, search and extension checks with the commits of the D - 1 before it, and
+// must still plan what the software planner plans at the same D, for every batch size N. Short
+// tasks (a small iteration cap) keep the cases quick; the drone and one arm, grid and brute-force
+// Neighbor Search (whose view of the tree is filtered by node id rather than by the grid).
+using SpecParam = std::tuple<std::string, int, int, bool>;  // robot, D, N, brute NS
+
+class SpeculativeEquivalenceTest : public SimTest, public testing::WithParamInterface<SpecParam> {};
+
+TEST_P(SpeculativeEquivalenceTest, SimulatedPlanEqualsSoftwarePlan) {
+  const auto& [robot, depth, n, brute] = GetParam();
+  Overrides overrides = {{"architecture.tree_refinement.speculation_depth", std::to_string(depth)},
+                         {"planner.samples_per_batch", std::to_string(n)},
+                         {"planner.max_iterations", robot == "drone" ? "600" : "400"}};
+  if (brute) {
+    overrides["architecture.neighbor_search.variant"] = "brute";
+    overrides["planner.features.grid_neighbor_search"] = "false";
+  }
+  const RunConfig config = load_config(robot, overrides, 2);
+  ASSERT_EQ(config.planner.speculation_depth, depth);
+  const Workload workload = make_workload(config);
+  const SimRunResult sim = run_sim(config, workload);
+  ASSERT_FALSE(sim.deadlock) << sim.deadlock_report;
+  const std::vector<PlanResult> sw = run_software(config, workload);
+  expect_same_plans(plans_of(sim), sw);
+  for (const PlanResult& p : sw) EXPECT_GT(p.nodes, 10);
+}
+
+std::string spec_name(const testing::TestParamInfo<SpecParam>& info) {
+  return std::get<0>(info.param) + "_D" + std::to_string(std::get<1>(info.param)) + "_N" +
+         std::to_string(std::get<2>(info.param)) + (std::get<3>(info.param) ? "_brute" : "");
+}
+
+INSTANTIATE_TEST_SUITE_P(Depths, SpeculativeEquivalenceTest,
+                         testing::Combine(testing::Values("drone", "viperx300"),
+                                          testing::Values(1, 2, 4), testing::Values(1, 2, 4),
+                                          testing::Values(false)),
+                         spec_name);
+INSTANTIATE_TEST_SUITE_P(DepthsBrute, SpeculativeEquivalenceTest,
+                         testing::Combine(testing::Values("drone"), testing::Values(2, 4),
+                                          testing::Values(2), testing::Values(true)),
+                         spec_name);
+
+// A small Exploration Tree Memory ends the task memory_full in the model and in the software
+// planner alike, with the tree at exactly the capacity.
+TEST_F(SimTest, TreeCapacityEndsTheTaskMemoryFullInModelAndPlanner) {
+  const RunConfig config = load_config("drone",
+                                       {{"architecture.memories.exploration_tree.nodes", "60"},
+                                        {"architecture.tree_refinement.speculation_depth", "2"}},
+                                       2);
+  ASSERT_EQ(config.planner.tree_capacity, 60);
+  const Workload workload = make_workload(config);
+  const SimRunResult sim = run_sim(config, workload);
+  ASSERT_FALSE(sim.deadlock) << sim.deadlock_report;
+  const std::vector<PlanResult> sw = run_software(config, workload);
+  expect_same_plans(plans_of(sim), sw);
+  for (const PlanResult& p : sw) {
+    EXPECT_EQ(p.termination, "memory_full");
+    EXPECT_EQ(p.nodes, 60);
+  }
+}
+
 // The brute-force Neighbor Search keeps no node hash grid, so that grid's size must not matter:
 // with 16 entries and no linked chunks (which the grid variant outgrows at once) the model still
 // plans what the software brute-force index plans, and no task ends memory_full.
 TEST_F(SimTest, BruteNeighborSearchDoesNotUseTheNodeGridMemory) {
-  const RunConfig config = load_config("drone",
-                                       {{"architecture.neighbor_search.variant", "brute"},
-                                        {"planner.features.grid_neighbor_search", "false"},
-                                        {"architecture.memories.multires_hash_grid.entries", "16"},
-                                        {"architecture.memories.multires_hash_grid.linked_chunks", "0"}},
-                                       3);
+  const RunConfig config =
+      load_config("drone",
+                  {{"architecture.neighbor_search.variant", "brute"},
+                   {"planner.features.grid_neighbor_search", "false"},
+                   {"architecture.memories.multires_hash_grid.entries", "16"},
+                   {"architecture.memories.multires_hash_grid.linked_chunks", "0"}},
+                  3);
   const Workload workload = make_workload(config);
   const SimRunResult sim = run_sim(config, workload);
   ASSERT_FALSE(sim.deadlock) << sim.deadlock_report;

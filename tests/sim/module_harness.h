@@ -153,14 +153,14 @@ class StubEngine : public sc_core::sc_module, public GridSearchIf {
   std::vector<int> inserted;
 
   void begin_batch() override { ++begin_batches; }
-  int nearest(const Config&, int* found) override {
+  int nearest(const Config&, std::int64_t, int* found) override {
     ++nearest_calls;
     if (!lookups_allowed) ADD_FAILURE() << "a nearest lookup reached the engine";
     clock_.wait(lookup_cycles);
     *found = candidates;
     return nearest_id;
   }
-  std::vector<int> neighborhood(const Config&, double, int* found) override {
+  std::vector<int> neighborhood(const Config&, double, std::int64_t, int* found) override {
     ++neighborhood_calls;
     if (!lookups_allowed) ADD_FAILURE() << "a neighbourhood lookup reached the engine";
     clock_.wait(lookup_cycles);

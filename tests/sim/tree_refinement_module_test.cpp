@@ -213,15 +213,18 @@ TEST_F(SimTest, TreeRefinementModuleSerialCommitsTheSoftwarePlannersTree) {
   EXPECT_EQ(r.max_outstanding, 1);
 }
 
-// The same batches of 4 through both variants: the same motions are checked and the same tree
-// committed, but one check at a time waits kCheckDelay per motion where the speculative variant
-// overlaps them, so it takes longer.
+// The same batches of 4 through both variants: the same tree committed, but one check at a time
+// waits kCheckDelay per motion where the speculative variant overlaps them, so it takes longer.
+// The speculative variant also issues a candidate's parent checks together, so it makes the
+// serial variant's checks plus the ones past the parent it found, which it counts apart.
 TEST_F(SimTest, TreeRefinementModuleSerialKeepsOneCheckInFlightAndTakesLonger) {
   const RunConfig config = refine_config("speculative");
   const RefineRun speculative = run_refinement(config, "speculative");
   const RefineRun serial = run_refinement(config, "serial");
   expect_same_plans({serial.plan}, {speculative.plan});
-  EXPECT_EQ(serial.requests, speculative.requests);
+  EXPECT_EQ(serial.plan.stats.speculative_motions, 0);
+  EXPECT_GT(speculative.plan.stats.speculative_motions, 0);
+  EXPECT_EQ(serial.requests + speculative.plan.stats.speculative_motions, speculative.requests);
   EXPECT_EQ(serial.max_outstanding, 1);
   EXPECT_GT(speculative.max_outstanding, 1);
   EXPECT_GT(serial.cycles, speculative.cycles);

@@ -1,6 +1,8 @@
 #include "models/planning/index/grid_index.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace scalempa {
 
@@ -22,7 +24,8 @@ int nearest_of(const ExplorationTree& tree, const std::vector<std::uint32_t>& ca
 GridIndex::GridIndex(const ExplorationTree& tree, const Robot& robot, const PlannerConfig& config)
     : tree_(tree),
       grid_(robot.lower(), robot.upper(), config.node_grid, config.stride,
-            config.features.multi_resolution, config.features.hashing) {}
+            config.features.multi_resolution, config.features.hashing),
+      depth_(std::max(1, config.speculation_depth)) {}
 
 void GridIndex::record(const GridLookup& lookup, PlanStats& stats) const {
   for (const CellAccess& a : lookup.accesses) {
@@ -43,12 +46,40 @@ bool GridIndex::insert(int id, PlanStats& stats) {
 }
 
 void GridIndex::begin_batch(PlanStats& stats) {
-  MemoryCost fold;
-  stats.folds += grid_.select_level(&fold);
+  fold_ = MemoryCost{};
+  // Batch k begins once batch k - D is committed: the D - 1 batches before it may still look up.
+  if (static_cast<int>(views_.size()) == depth_) {
+    views_.pop_front();
+    ++first_view_;
+  }
+  int in_use = -1;
+  for (const GridView& v : views_) in_use = std::max(in_use, v.level);
+  stats.folds += grid_.select_level(&fold_, in_use);
+  views_.push_back(grid_.view());
+}
+
+const GridView& GridIndex::batch_view(std::int64_t batch) const {
+  const std::int64_t k = batch - first_view_;
+  if (k < 0 || k >= static_cast<std::int64_t>(views_.size()))
+    throw std::logic_error("GridIndex: no view of batch " + std::to_string(batch) +
+                           " (batches in flight are at most speculation_depth)");
+  return views_[static_cast<std::size_t>(k)];
 }
 
 int GridIndex::nearest(const Config& q, PlanStats& stats) {
-  grid_.nearest_candidates(q, lookup_);
+  return views_.empty() ? nearest(q, grid_.view(), stats) : nearest(q, views_.back(), stats);
+}
+
+void GridIndex::near(const Config& q, double r, std::vector<int>& out, PlanStats& stats) {
+  if (views_.empty()) {
+    near(q, r, grid_.view(), out, stats);
+  } else {
+    near(q, r, views_.back(), out, stats);
+  }
+}
+
+int GridIndex::nearest(const Config& q, const GridView& view, PlanStats& stats) {
+  grid_.nearest_candidates(q, view, lookup_);
   ++stats.nn_queries;
   if (lookup_.hit) ++stats.nn_hits;
   stats.visited_cells.add(static_cast<std::int64_t>(lookup_.accesses.size()));
@@ -56,8 +87,9 @@ int GridIndex::nearest(const Config& q, PlanStats& stats) {
   return nearest_of(tree_, lookup_.candidates, q);
 }
 
-void GridIndex::near(const Config& q, double r, std::vector<int>& out, PlanStats& stats) {
-  grid_.range_candidates(q, r, lookup_);
+void GridIndex::near(const Config& q, double r, const GridView& view, std::vector<int>& out,
+                     PlanStats& stats) {
+  grid_.range_candidates(q, r, view, lookup_);
   record(lookup_, stats);
   out.clear();
   for (std::uint32_t c : lookup_.candidates) {
