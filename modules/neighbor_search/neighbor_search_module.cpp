@@ -13,11 +13,14 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
   const FifoDepthsConfig& f = ctx.arch.fifos;
   for (int l = 0; l < ctx.arch.neighbor_search.lanes; ++l) {
     const std::string p = "ns_lane" + std::to_string(l);
-    lanes_.push_back(
-        {ctx.fifo<Item>(p + "_collect", f.ns_collect),
-         ctx.fifo<Item>(p + "_distance", f.ns_distance), ctx.fifo<Item>(p + "_finish", f.ns_finish),
-         ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".datapath", "ns_datapath"), p});
+    lanes_.push_back({ctx.fifo<Item>(p + "_collect", f.ns_collect),
+                      ctx.fifo<Item>(p + "_distance", f.ns_distance),
+                      ctx.fifo<Item>(p + "_finish", f.ns_finish),
+                      ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".steer", "ns_steer"), p});
   }
+  chunks_ = ctx.fifo<Chunk>("ns_chunks", f.ns_chunks);
+  for (int u = 0; u < ctx.arch.neighbor_search.distance_units; ++u)
+    distance_units_.push_back(ctx.unit("ns_distance" + std::to_string(u), "ns_distance"));
   steered_ = ctx.fifo<SearchJob>("ns_dedup", f.ns_dedup);
   dedup_unit_ = ctx.unit("ns.dedup", "ns_dedup");
   // A distance: D differences squared and summed, one comparison with the best (or r_near); the
@@ -46,6 +49,9 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
     sc_core::sc_spawn([this, l] { distance_stage(l); }, sc_core::sc_gen_unique_name("distance"));
     sc_core::sc_spawn([this, l] { finish_stage(l); }, sc_core::sc_gen_unique_name("finish"));
   }
+  for (int u = 0; u < ctx.arch.neighbor_search.distance_units; ++u)
+    sc_core::sc_spawn([this, u] { distance_unit(u); }, sc_core::sc_gen_unique_name("unit"));
+  sc_core::sc_spawn([this] { dedup_collect(); }, "dedup_collect");
   sc_core::sc_spawn([this] { dedup_stage(); }, "dedup");
 }
 
@@ -55,16 +61,17 @@ ModuleDesign NeighborSearchModule::inventory() const {
   const auto& ns = ctx_.arch.neighbor_search;
   const auto& f = ctx_.arch.fifos;
   const std::int64_t L = ns.lanes;
+  const std::int64_t U = ns.distance_units;
   const std::int64_t md = ns.distance_multipliers;
   const int lc = ctx_.arch.memories.multires_hash_grid.local_capacity;
-  ModuleDesign m{"neighbor_search", "lanes, deduplication", {}, {}, {}};
-  // Per lane: a distance unit (m multipliers, m subtractors, an m-input adder tree and an
-  // accumulator, the nearest/radius comparators) and a steering unit (D scaling multipliers, a
-  // Newton reciprocal square root: 2 multipliers and 1 adder; the difference and the sum: 2D
-  // adders). Ours.
-  m.parts.push_back({"distance multipliers", Primitive::kMultiplier, L * md});
-  m.parts.push_back({"distance adders", Primitive::kAdder, L * 2 * md});
-  m.parts.push_back({"nearest / radius comparators", Primitive::kComparator, L * 2});
+  ModuleDesign m{"neighbor_search", "lanes, shared distance units, deduplication", {}, {}, {}};
+  // Per distance unit: m multipliers, m subtractors, an m-input adder tree and an accumulator,
+  // and two comparators (its distances against the best or r_near, and its task's result into
+  // the lane's best). Per lane: a steering unit (D scaling multipliers, a Newton reciprocal
+  // square root: 2 multipliers and 1 adder; the difference and the sum: 2D adders). Ours.
+  m.parts.push_back({"distance multipliers", Primitive::kMultiplier, U * md});
+  m.parts.push_back({"distance adders", Primitive::kAdder, U * 2 * md});
+  m.parts.push_back({"nearest / radius comparators", Primitive::kComparator, U * 2});
   m.parts.push_back({"steering multipliers", Primitive::kMultiplier, L * (D + 2)});
   m.parts.push_back({"steering adders", Primitive::kAdder, L * (2 * D + 1)});
   // Lane registers: accumulator and best distance (32 bits each), best ID, x_new.
@@ -85,6 +92,8 @@ ModuleDesign NeighborSearchModule::inventory() const {
     m.fifos.push_back({lane + "_finish", f.ns_finish, stage_bits});
   }
   m.fifos.push_back({"ns_dedup", f.ns_dedup, kIdBits});
+  // A distance task: its lane, its first candidate in the lane's buffer and its count.
+  m.fifos.push_back({"ns_chunks", f.ns_chunks, 8 + 2 * 16});
   return m;
 }
 
@@ -121,18 +130,40 @@ void NeighborSearchModule::collect_stage(int lane) {
 
 void NeighborSearchModule::distance_stage(int lane) {
   Lane& L = lanes_[static_cast<std::size_t>(lane)];
+  const int chunk = ctx_.arch.neighbor_search.distance_chunk;
+  for (;;) {
+    Item item = L.to_distance->read();
+    const std::int64_t t0 = ctx_.clock.now();
+    const int n = item.found.candidates;
+    // All tasks are counted before the first is queued, so a unit finishing the first cannot
+    // see the job as done while the lane still queues the rest.
+    L.pending = (n + chunk - 1) / chunk;
+    L.ready = t0;
+    for (int first = 0; first < n; first += chunk)
+      chunks_->write({lane, std::min(chunk, n - first), item.job.candidate.index});
+    while (L.pending > 0) sc_core::wait(*L.chunks_done);
+    ctx_.clock.wait(L.ready - ctx_.clock.now());  // the last results leave the pipeline
+    ctx_.trace.record("neighbor_search", L.name + ".distance", "distance", t0, ctx_.clock.now(),
+                      item.job.candidate.index);
+    L.to_finish->write(item);
+  }
+}
+
+void NeighborSearchModule::distance_unit(int unit) {
+  UnitActivity* u = distance_units_[static_cast<std::size_t>(unit)];
   const auto& ns = ctx_.arch.neighbor_search;
   const int per_distance =
       (ctx_.robot.dof() + ns.distance_multipliers - 1) / ns.distance_multipliers;
   for (;;) {
-    Item item = L.to_distance->read();
+    const Chunk c = chunks_->read();
     const std::int64_t t0 = ctx_.clock.now();
-    actions_.count(distance_, item.found.candidates);
-    // Distances issue one every per_distance cycles; the pipeline fills once.
-    L.datapath->work(ctx_.clock, item.found.candidates * per_distance + ns.distance_pipeline);
-    ctx_.trace.record("neighbor_search", L.name + ".distance", "distance", t0, ctx_.clock.now(),
-                      item.job.candidate.index);
-    L.to_finish->write(item);
+    actions_.count(distance_, c.count);
+    u->work(ctx_.clock, static_cast<std::int64_t>(c.count) * per_distance);
+    ctx_.trace.record("neighbor_search", u->name(), "distance task", t0, ctx_.clock.now(),
+                      c.sample);
+    Lane& L = lanes_[static_cast<std::size_t>(c.lane)];
+    L.ready = std::max(L.ready, ctx_.clock.now() + ns.distance_pipeline);
+    if (--L.pending == 0) L.chunks_done->notify(sc_core::SC_ZERO_TIME);
   }
 }
 
@@ -157,29 +188,48 @@ void NeighborSearchModule::finish_stage(int lane) {
   }
 }
 
-void NeighborSearchModule::dedup_stage() {
-  std::vector<Candidate> batch;
+void NeighborSearchModule::dedup_collect() {
+  // Takes every steered x_new at once into the batch buffer, so the lanes never wait on a
+  // release blocked downstream (batches in flight bound what it holds: D x N candidates).
   for (;;) {
     SearchJob job = steered_->read();
-    batch.push_back(std::move(job.candidate));
-    if (static_cast<int>(batch.size()) < job.batch_size) continue;
-    // The kernel deduplicates in sample order, whatever order the lanes finished in.
-    std::sort(batch.begin(), batch.end(),
-              [](const Candidate& a, const Candidate& b) { return a.index < b.index; });
-    const std::int64_t t0 = ctx_.clock.now();
-    task().kernel.deduplicate(batch);
-    const std::int64_t n = static_cast<std::int64_t>(batch.size());
-    actions_.count(dedup_pair_, n * (n - 1) / 2);
-    dedup_unit_->work(ctx_.clock, 1 + n * (n - 1) / 2);  // one cell-tag compare per pair
-    ctx_.trace.record("neighbor_search", "dedup", "deduplicate", t0, ctx_.clock.now());
-    for (Candidate& c : batch) {
-      if (c.alive) {
-        extensions->write(std::move(c));
-      } else {
-        refinement->write({RefineMessage::kDropped, std::move(c)});
-      }
+    DedupBatch& b = dedup_[job.candidate.batch];
+    b.size = job.batch_size;
+    const int index = job.candidate.index;
+    b.waiting.emplace(index, std::move(job.candidate));
+    dedup_arrived_.notify(sc_core::SC_ZERO_TIME);
+  }
+}
+
+void NeighborSearchModule::dedup_stage() {
+  // Releases candidates in sample order within each batch: candidate i leaves once every
+  // earlier one of its batch is steered and released, compared against the earlier survivors
+  // (the kernel's step 3). Batches are independent; the oldest ready one goes first.
+  for (;;) {
+    auto it = dedup_.begin();
+    while (it != dedup_.end() && !it->second.waiting.count(it->second.next)) ++it;
+    if (it == dedup_.end()) {
+      sc_core::wait(dedup_arrived_);
+      continue;
     }
-    batch.clear();
+    const std::int64_t batch = it->first;
+    DedupBatch& b = it->second;
+    auto w = b.waiting.find(b.next);
+    Candidate c = std::move(w->second);
+    b.waiting.erase(w);
+    const std::int64_t t0 = ctx_.clock.now();
+    const int compared = task().kernel.deduplicate_one(b.released, b.released.size(), c);
+    actions_.count(dedup_pair_, compared);
+    dedup_unit_->work(ctx_.clock, std::max(1, compared));  // one cell-tag compare per pair
+    ctx_.trace.record("neighbor_search", "dedup", "deduplicate", t0, ctx_.clock.now(), c.index);
+    b.released.push_back(c);
+    const bool last = ++b.next == b.size;
+    if (c.alive) {
+      extensions->write(std::move(c));
+    } else {
+      refinement->write({RefineMessage::kDropped, std::move(c)});
+    }
+    if (last) dedup_.erase(batch);
   }
 }
 

@@ -3,9 +3,18 @@
 // scheduling: no fixed sample-to-lane mapping). A lane is four buffered pipeline stages:
 //   lookup    find the candidate nodes (variant-specific: grid cells, or every node)
 //   collect   read the candidates' configurations from the Exploration Tree Memory
-//   distance  one distance per candidate on the lane's multipliers
+//   distance  cut the job's candidates into tasks of distance_chunk candidates and queue them to
+//             the pool of distance_units distance units that all lanes share (Sec. IV-C2: a
+//             big job spreads over the free units instead of straggling on one lane); the job
+//             is done when its last task's results leave the pipeline
 //   finish    nearest: steer x_new; neighbourhood: hand the list to Tree Refinement
-// Steered x_new wait in the deduplication stage until the whole batch is in.
+// A distance unit takes the next task from the shared queue when it is free and issues one
+// distance every ceil(D / distance_multipliers) cycles; its results come out distance_pipeline
+// cycles after the last issue, while the unit already issues the next task.
+// Steered x_new pass the deduplication stage in sample order, each as soon as the earlier ones
+// of its batch have (batches are numbered; several may be in flight).
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,18 +47,43 @@ class NeighborSearchModule : public NeighborSearchIf {
   void collect_stage(int lane);
   void distance_stage(int lane);
   void finish_stage(int lane);
+  void dedup_collect();
   void dedup_stage();
+  void distance_unit(int unit);
 
+  // A distance task: `count` candidates of the job in `lane`'s candidate buffer.
+  struct Chunk {
+    int lane = 0;
+    int count = 0;
+    int sample = 0;  // the job's sample, for the trace
+  };
   struct Lane {
     BoundedFifo<Item>* to_collect;
     BoundedFifo<Item>* to_distance;
     BoundedFifo<Item>* to_finish;
     UnitActivity* lookup;
-    UnitActivity* datapath;
+    UnitActivity* datapath;  // steering
     std::string name;
+    // The job in the distance stage: tasks still on the units, and the cycle its last results
+    // leave a unit's pipeline.
+    int pending = 0;
+    std::int64_t ready = 0;
+    std::unique_ptr<sc_core::sc_event> chunks_done = std::make_unique<sc_core::sc_event>();
   };
   std::vector<Lane> lanes_;
+  BoundedFifo<Chunk>* chunks_;  // the lanes' distance tasks, taken by whichever unit is free
+  std::vector<UnitActivity*> distance_units_;
   BoundedFifo<SearchJob>* steered_;
+  // The deduplication buffer, per batch in flight: candidates steered but not yet released (by
+  // sample index), and those released, in sample order.
+  struct DedupBatch {
+    int size = 0;
+    int next = 0;
+    std::map<int, Candidate> waiting;
+    std::vector<Candidate> released;
+  };
+  std::map<std::int64_t, DedupBatch> dedup_;
+  sc_core::sc_event dedup_arrived_;
   UnitActivity* dedup_unit_;
   ActionCounter::Id distance_, steer_, dedup_pair_;
 };

@@ -1,6 +1,8 @@
 #include "modules/sampling/sampling_module.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace scalempa {
 
@@ -8,21 +10,24 @@ SamplingModule::SamplingModule(sc_core::sc_module_name name, BuildContext& ctx)
     : SamplingIf(name, ctx), unit_(ctx.unit("sampling", "sampling")) {
   const double D = ctx.robot.dof();
   OperationCounts sample, pair;
-  sample.lfsr_steps = D;  // one LFSR step per dimension
-  pair.additions = D;     // |a_i - b_i| per dimension
-  pair.comparisons = D;   // against the filter distance
+  // One register update per joint and one for the goal-bias decision (each register's 16-step
+  // next-state network, models/sampling/lfsr_sample_stream.h).
+  sample.lfsr_steps = D + 1;
+  pair.additions = D;    // |a_i - b_i| per dimension
+  pair.comparisons = D;  // against the filter distance
   sample_ = actions_.declare("samples", sample);
   filter_pair_ = actions_.declare("filter_pairs", pair);
   SC_THREAD(run);
 }
 
 ModuleDesign SamplingModule::inventory() const {
-  // lfsr_lanes lanes of D LFSRs (one sample per lane per cycle) and the sample filter, which
-  // compares one dimension of one pair per subtractor/comparator per cycle.
+  // lfsr_lanes lanes of D + 1 LFSRs (the joints and the goal bias; one sample per lane per
+  // cycle) and the sample filter, which compares one dimension of one pair per
+  // subtractor/comparator per cycle.
   const auto& s = ctx_.arch.sampling;
-  ModuleDesign m{"sampling", "lanes x D 16-bit LFSRs, sample filter", {}, {}, {}};
-  m.parts = {{"LFSRs (lanes x D)", Primitive::kLfsr,
-              static_cast<std::int64_t>(s.lfsr_lanes) * ctx_.arch.max_dof},
+  ModuleDesign m{"sampling", "lanes x (D + 1) 16-bit LFSRs, sample filter", {}, {}, {}};
+  m.parts = {{"LFSRs (lanes x (D + 1))", Primitive::kLfsr,
+              static_cast<std::int64_t>(s.lfsr_lanes) * (ctx_.arch.max_dof + 1)},
              {"filter subtractors", Primitive::kAdder, s.filter_comparators},
              {"filter comparators", Primitive::kComparator, s.filter_comparators}};
   return m;
@@ -61,8 +66,18 @@ void SamplingModule::run() {
   }
 }
 
-std::unique_ptr<SamplingIf> make_lfsr_sampling(const char* name, BuildContext& ctx) {
+std::unique_ptr<SamplingIf> SamplingModule::make(const char* name, BuildContext& ctx, bool lfsr) {
+  // Checked before the SystemC module exists: a module that throws half-built would leave the
+  // elaboration in disorder.
+  if (ctx.planner.lfsr_sampler() != lfsr) {
+    throw std::logic_error(std::string("sampling variant draws the ") + (lfsr ? "lfsr" : "rng") +
+                           " stream but planner.sampler is " + ctx.planner.sampler);
+  }
   return std::make_unique<SamplingModule>(name, ctx);
+}
+
+std::unique_ptr<SamplingIf> make_lfsr_sampling(const char* name, BuildContext& ctx) {
+  return SamplingModule::make(name, ctx, /*lfsr=*/true);
 }
 
 }  // namespace scalempa

@@ -5,8 +5,10 @@
 // Collision Check and dead ones to Tree Refinement, and take the time neighbor_search_module.h
 // documents for one job on an idle lane:
 //   lookup    the engine's time (brute force: none)
-//   collect   a burst of `candidates` tree-memory reads: candidates - 1 + latency
-//   distance  candidates x ceil(D / distance_multipliers) + distance_pipeline
+//   collect   a burst of `candidates` tree-memory reads: ceil(candidates / ports) - 1 + latency
+//   distance  the candidates cut into tasks of distance_chunk, list-scheduled in order on the
+//             distance_units idle units, each issuing one distance per ceil(D /
+//             distance_multipliers) cycles, plus distance_pipeline (distance_cycles below)
 //   finish    nearest: steer_latency, then deduplication (1 + n (n - 1) / 2 for a batch of n)
 #include <algorithm>
 #include <string>
@@ -45,13 +47,28 @@ void prepare_tree(ModuleHarness& h) {
   ASSERT_GT(h.task.kernel.tree().size(), 10);
 }
 
+// One job's distance stage on an idle pool: task i starts in round i / U, so the last round
+// ends with its longest task (a full one, unless the round's only task is the short last one).
+std::int64_t distance_cycles(const ModuleHarness& h, int candidates) {
+  const NeighborSearchConfig& ns = h.config.architecture.neighbor_search;
+  if (candidates == 0) return 0;
+  const std::int64_t per = ceil_div(h.workload.robot.dof(), ns.distance_multipliers);
+  const std::int64_t k = ns.distance_chunk;
+  const std::int64_t tasks = ceil_div(candidates, k);
+  const std::int64_t last_round = (tasks - 1) / ns.distance_units;
+  const std::int64_t last_task = candidates - (tasks - 1) * k;
+  const bool full_in_last_round = (tasks - 1) % ns.distance_units > 0;
+  return (last_round * k + (full_in_last_round ? k : last_task)) * per + ns.distance_pipeline;
+}
+
 std::int64_t lane_cycles(const ModuleHarness& h, int candidates) {
   const ArchitectureConfig& a = h.config.architecture;
-  const std::int64_t collect =
-      candidates > 0 ? candidates - 1 + a.memories.exploration_tree.latency : 0;
-  return collect +
-         candidates * ceil_div(h.workload.robot.dof(), a.neighbor_search.distance_multipliers) +
-         a.neighbor_search.distance_pipeline;
+  // A burst: the tree memory's ports each start one read per cycle.
+  const std::int64_t collect = candidates > 0
+                                   ? ceil_div(candidates, a.memories.exploration_tree.ports) - 1 +
+                                         a.memories.exploration_tree.latency
+                                   : 0;
+  return collect + distance_cycles(h, candidates);
 }
 
 // What the kernel does with `batch` in software when the index found `nearest` for each sample.
@@ -227,6 +244,93 @@ TEST_F(SimTest, NeighborSearchModuleGridUsesTheEnginesAnswersAndCandidateCounts)
   EXPECT_EQ(b.engine.nearest_calls, 1 + static_cast<int>(batch.size()));
   EXPECT_EQ(b.engine.neighborhood_calls, 1);
   EXPECT_TRUE(b.engine.inserted.empty());  // Neighbor Search never commits
+}
+
+// Cycles from writing `jobs` nearest jobs of `candidates` candidates each (all at once) to the
+// last extension, and the busy cycles of the distance units.
+struct PoolRun {
+  std::int64_t cycles = 0;
+  std::int64_t distance_busy = 0;
+  int distance_units = 0;
+};
+PoolRun run_pool(Overrides overrides, int jobs, int candidates) {
+  fresh_context();
+  overrides.emplace("architecture.parallelism", "4");  // a batch with room for the jobs
+  ModuleHarness h(load_config("drone", overrides, 1));
+  prepare_tree(h);
+  SearchBench b(h, "grid");
+  b.engine.candidates = candidates;
+  b.engine.nearest_id = 0;
+  int drawn = 0;
+  std::vector<Candidate> batch = h.task.kernel.draw_batch(&drawn);
+  EXPECT_GE(static_cast<int>(batch.size()), jobs);
+  batch.resize(static_cast<std::size_t>(jobs));
+  PoolRun r;
+  EXPECT_TRUE(h.run([&] {
+    const std::int64_t t0 = h.now();
+    for (const Candidate& c : batch) b.jobs.write({SearchJob::kNearest, c, jobs});
+    for (int i = 0; i < jobs; ++i) {
+      // Alive to Collision Check, or dropped by deduplication: either way the job is done.
+      while (b.extensions.size() == 0 && b.refinement.size() == 0) h.ctx.clock.wait(1);
+      if (b.extensions.size() > 0) {
+        b.extensions.read();
+      } else {
+        b.refinement.read();
+      }
+    }
+    r.cycles = h.now() - t0;
+  }));
+  for (const UnitActivity* u : h.ctx.units()) {
+    if (u->kind() != "ns_distance") continue;
+    r.distance_busy += u->busy_cycles();
+    ++r.distance_units;
+  }
+  return r;
+}
+
+// A job with many candidates spreads over the pool: one job of 200 candidates (25 tasks of 8)
+// takes 25, 13 and 7 task rounds on 1, 2 and 4 units; everything else about the job is the same,
+// so the cycles differ by exactly the rounds saved. The units do every distance, as
+// transactions of their own (drone: one cycle per distance).
+TEST_F(SimTest, NeighborSearchModuleBigJobFinishesFasterWithMoreDistanceUnits) {
+  const int n = 200;
+  std::int64_t cycles[3];
+  const int units[3] = {1, 2, 4};
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE(units[i]);
+    const PoolRun r =
+        run_pool({{"architecture.neighbor_search.distance_units", std::to_string(units[i])}}, 1, n);
+    EXPECT_EQ(r.distance_units, units[i]);
+    EXPECT_EQ(r.distance_busy, n);
+    cycles[i] = r.cycles;
+  }
+  const int k = NeighborSearchConfig{}.distance_chunk;
+  ASSERT_EQ(k, 8);
+  EXPECT_EQ(cycles[0] - cycles[1], (25 - 13) * k);
+  EXPECT_EQ(cycles[1] - cycles[2], (13 - 7) * k);
+}
+
+// The pool is shared by the lanes: two lanes' jobs on one unit queue behind each other (the
+// unit does both jobs' distances), on two units they run side by side. Two jobs on one unit
+// take about twice one job's distance time; with two units the second job costs little.
+TEST_F(SimTest, NeighborSearchModuleLanesShareTheDistanceUnits) {
+  const int n = 200;
+  const Overrides one_unit{{"architecture.neighbor_search.lanes", "2"},
+                           {"architecture.neighbor_search.distance_units", "1"}};
+  const Overrides two_units{{"architecture.neighbor_search.lanes", "2"},
+                            {"architecture.neighbor_search.distance_units", "2"}};
+  const PoolRun single1 = run_pool(one_unit, 1, n);
+  const PoolRun pair1 = run_pool(one_unit, 2, n);
+  const PoolRun single2 = run_pool(two_units, 1, n);
+  const PoolRun pair2 = run_pool(two_units, 2, n);
+  EXPECT_EQ(pair1.distance_units, 1);
+  EXPECT_EQ(pair1.distance_busy, 2 * n);  // both lanes' distances ran on the one unit
+  EXPECT_EQ(pair2.distance_busy, 2 * n);
+  // Contention: the second lane's job waits for the first's distances on the one unit.
+  EXPECT_GE(pair1.cycles - single1.cycles, n - 8);
+  // Two units: each job gets about one unit, so the pair takes about one job on one unit.
+  EXPECT_LT(pair2.cycles, pair1.cycles - n / 2);
+  EXPECT_LT(single2.cycles, single1.cycles);
 }
 
 }  // namespace

@@ -3,9 +3,12 @@
 // the shared kernel's draw_batch, bit for bit, and the time from BatchStart to the header must be
 // what sampling_module.cpp documents: ceil(drawn / lfsr_lanes) cycles on the LFSR lanes, then
 // ceil(pairs x D / filter_comparators) on the sample filter (pairs = drawn (drawn - 1) / 2).
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "models/util/input_error.h"
 #include "tests/sim/module_harness.h"
 
 namespace scalempa::simtest {
@@ -17,9 +20,11 @@ struct Batch {
   std::int64_t header_cycles = 0;  // BatchStart written -> header read
 };
 
-// Runs `batches` batches through a real lfsr Sampling Module.
+// Runs `batches` batches through a real Sampling Module of the config's variant.
 std::vector<Batch> run_sampling(ModuleHarness& h, int batches) {
-  auto sampling = builtin_variants().sampling.find("lfsr").make("sampling", h.ctx);
+  auto sampling = builtin_variants()
+                      .sampling.find(h.config.architecture.sampling.variant)
+                      .make("sampling", h.ctx);
   auto& go = h.fifo<BatchStart>("go", 1);
   auto& header = h.fifo<RefineMessage>("header");
   auto& jobs = h.fifo<SearchJob>("jobs");
@@ -134,6 +139,83 @@ TEST_F(SimTest, SamplingModuleLfsrLanesChangeOnlyTheCycles) {
               ceil_div(drawn, 1) - ceil_div(drawn, 4));
     EXPECT_GT(by_lanes[0][b].header_cycles, by_lanes[1][b].header_cycles);
   }
+}
+
+// The default is the paper's hardware: LFSR lanes, and the planner draws their stream.
+TEST_F(SimTest, SamplingDefaultsToLfsrLanesInTheModuleAndThePlanner) {
+  const RunConfig c = load_config("drone", {}, 1);
+  EXPECT_EQ(c.architecture.sampling.variant, "lfsr");
+  EXPECT_EQ(c.planner.sampler, "lfsr");
+}
+
+// One concept, two keys: either alone sets the other, so `plan` and `run` draw alike.
+TEST_F(SimTest, SamplerAndSamplingVariantFollowEachOther) {
+  const RunConfig by_sampler = load_config("drone", {{"planner.sampler", "rng"}}, 1);
+  EXPECT_EQ(by_sampler.architecture.sampling.variant, "rng");
+  const RunConfig by_variant = load_config("drone", {{"architecture.sampling.variant", "rng"}}, 1);
+  EXPECT_EQ(by_variant.planner.sampler, "rng");
+  const RunConfig both = load_config(
+      "drone", {{"architecture.sampling.variant", "lfsr"}, {"planner.sampler", "lfsr"}}, 1);
+  EXPECT_EQ(both.planner.sampler, "lfsr");
+}
+
+TEST_F(SimTest, SamplerContradictingTheSamplingVariantIsAnErrorNamingBoth) {
+  for (const auto& [variant, sampler] :
+       {std::pair<std::string, std::string>{"lfsr", "rng"}, {"rng", "lfsr"}}) {
+    try {
+      load_config("drone",
+                  {{"architecture.sampling.variant", variant}, {"planner.sampler", sampler}}, 1);
+      ADD_FAILURE() << variant << " / " << sampler << " was accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("planner.sampler"), std::string::npos) << what;
+      EXPECT_NE(what.find("architecture.sampling.variant"), std::string::npos) << what;
+      EXPECT_NE(what.find("contradicts"), std::string::npos) << what;
+    }
+  }
+}
+
+// The rng variant: the same lanes and filter time, the software RNG's samples, which are the
+// kernel's for planner.sampler rng and differ from the LFSR stream.
+TEST_F(SimTest, SamplingModuleRngVariantDrawsTheRngStreamInTheSameTime) {
+  std::vector<Batch> got[2];
+  const char* samplers[2] = {"lfsr", "rng"};
+  for (int k = 0; k < 2; ++k) {
+    fresh_context();
+    ModuleHarness h(load_config(
+        "drone", {{"architecture.parallelism", "4"}, {"planner.sampler", samplers[k]}}, 1));
+    ASSERT_EQ(h.config.architecture.sampling.variant, samplers[k]);
+    got[k] = run_sampling(h, 3);
+    ASSERT_EQ(got[k].size(), 3u);
+    expect_kernel_batches(h, got[k]);
+  }
+  EXPECT_NE(got[0][0].jobs.front().candidate.x_rand, got[1][0].jobs.front().candidate.x_rand);
+}
+
+// A module built against a planner drawing the other stream would silently desynchronise
+// `run` from `plan`; it refuses to be built.
+TEST_F(SimTest, SamplingModuleRefusesAPlannerDrawingTheOtherStream) {
+  ModuleHarness h(load_config("drone", {{"planner.sampler", "rng"}}, 1));
+  EXPECT_THROW(builtin_variants().sampling.find("lfsr").make("sampling", h.ctx), std::logic_error);
+}
+
+// `run` plans what `plan` plans with either sampler (the equivalence tests cover the default,
+// lfsr, on every robot), and the sampler does change the plan.
+TEST_F(SimTest, SimulatedPlanEqualsSoftwarePlanWithEitherSampler) {
+  std::vector<PlanResult> by_sampler[2];
+  const char* samplers[2] = {"lfsr", "rng"};
+  for (int k = 0; k < 2; ++k) {
+    SCOPED_TRACE(samplers[k]);
+    const RunConfig config = load_config("drone", {{"planner.sampler", samplers[k]}}, 2);
+    const Workload workload = make_workload(config);
+    const SimRunResult sim = run_sim(config, workload);
+    ASSERT_FALSE(sim.deadlock) << sim.deadlock_report;
+    by_sampler[k] = run_software(config, workload);
+    expect_same_plans(plans_of(sim), by_sampler[k]);
+    for (const PlanResult& p : by_sampler[k]) EXPECT_GT(p.nodes, 10);
+  }
+  ASSERT_EQ(by_sampler[0].size(), by_sampler[1].size());
+  EXPECT_NE(by_sampler[0].front().tree_q, by_sampler[1].front().tree_q);
 }
 
 }  // namespace

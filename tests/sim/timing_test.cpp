@@ -200,6 +200,7 @@ Speed measure(const std::string& robot, const Overrides& overrides, const char* 
 Overrides parallel(int n, int batch) {
   return {{"planner.samples_per_batch", std::to_string(batch)},
           {"architecture.neighbor_search.lanes", std::to_string(n)},
+          {"architecture.neighbor_search.distance_units", std::to_string(n)},
           {"architecture.collision_check.units", std::to_string(n)}};
 }
 

@@ -52,14 +52,39 @@ void check_grid_engine(const RunConfig& config, const VariantRegistry& variants)
   }
 }
 
+// The sample source is one concept with two keys: the Sampling variant (what the hardware
+// draws) and planner.sampler (what the software planner draws, so the two plan alike). Either
+// given alone sets the other; both given must agree.
+void follow_sampler(RunConfig& config, const VariantRegistry& variants) {
+  const char* variant_key = "architecture.sampling.variant";
+  const char* sampler_key = "planner.sampler";
+  std::string& variant = config.architecture.sampling.variant;
+  std::string& sampler = config.planner.sampler;
+  if (config.origins.has(sampler_key) && !config.origins.has(variant_key)) {
+    const std::string follows = variants.sampling.first_with(sampler == "lfsr");
+    if (follows.empty())
+      throw config.origins.error(sampler_key, "'" + sampler + "': no sampling variant draws it");
+    variant = follows;
+  }
+  const bool lfsr = variants.has_technique("sampling", variant);
+  if (config.origins.has(sampler_key) && lfsr != (sampler == "lfsr")) {
+    throw config.origins.error(
+        sampler_key, "'" + sampler + "' contradicts " + variant_key + " '" + variant + "' (" +
+                         config.origins.source(variant_key) + "), which draws from " +
+                         (lfsr ? "LFSR lanes" : "the software RNG") +
+                         "; set one of the two alone (the other follows it)");
+  }
+  sampler = lfsr ? "lfsr" : "rng";
+}
+
 }  // namespace
 
 RunConfig load_checked_config(const std::string& path, const Overrides& overrides) {
   RunConfig config = load_run_config(path, overrides);
   blamed(config, [&] {
     const VariantRegistry variants = builtin_variants();
+    follow_sampler(config, variants);
     const ArchitectureConfig& a = config.architecture;
-    (void)variants.sampling.find(a.sampling.variant);
     FeatureConfig& f = config.planner.features;
     follow_variant(config, variants, "neighbor_search", a.neighbor_search.variant,
                    "planner.features.grid_neighbor_search", f.grid_neighbor_search);

@@ -6,9 +6,11 @@
 // (planner.features.parallel_batches); neighbor_search, T2 (grid_neighbor_search);
 // collision_check, T3 (grid_collision_check). The grid engine follows Neighbor Search: the first
 // grid_engine variant with the same technique is built unless architecture.grid_engine.variant
-// names one. Sampling has no technique. A test (or a tool) may add variants at run time to a
+// names one. Sampling's technique is drawing from LFSR lanes, which planner.sampler follows
+// (lfsr; without it, rng). A test (or a tool) may add variants at run time to a
 // VariantRegistry of its own (top/sim/variants.h).
 SCALEMPA_VARIANT(sampling, lfsr, make_lfsr_sampling, true)
+SCALEMPA_VARIANT(sampling, rng, make_rng_sampling, false)
 SCALEMPA_VARIANT(neighbor_search, grid, make_grid_neighbor_search, true)
 SCALEMPA_VARIANT(neighbor_search, brute, make_brute_neighbor_search, false)
 SCALEMPA_VARIANT(grid_engine, multires, make_multires_grid_engine, true)
