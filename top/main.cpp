@@ -37,7 +37,12 @@ const std::map<std::string, Command>& commands() {
         "plan CONFIG [--tasks FILE] --planner tree|tree-brute|grid|ompl --report FILE [--nn-check] "
         "[--csv FILE] [--no-wall-time] [--set key.path=value ...]"}},
       {"bench-sim",
-       {scalempa::cmd_bench_sim, "bench-sim [--tasks N] [--out FILE.md] [--json FILE]"}},
+       {scalempa::cmd_bench_sim,
+        "bench-sim [--tasks N] [-j N] [--parallelism 1,2,4,8] [--out FILE.md] [--json FILE]"}},
+      {"bench-resources",
+       {scalempa::cmd_bench_resources,
+        "bench-resources CONFIG [--tasks N] [-j N] [--out FILE.md] [--json FILE] "
+        "[--set key.path=value ...]"}},
       {"bench-planners",
        {scalempa::cmd_bench_planners,
         "bench-planners [--tasks N] [--seed S] [--planners tree,grid,ompl] "

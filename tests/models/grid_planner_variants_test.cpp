@@ -208,7 +208,7 @@ TEST_P(GridPlannerPaths, NearestNeighbourApproximation) {
 // ---------------------------------------------------------------------------------------------
 // Path cost against tree-brute
 
-TEST(GridPlannerCost, DroneMeanPathCostWithinFivePercentOfTreeBrute) {
+TEST(GridPlannerCost, DroneMeanPathCostAtMostFivePercentAboveTreeBrute) {
   const auto& grid = plans("drone", "grid");
   const auto& brute = plans("drone", "tree-brute");
   std::vector<double> g, b;
@@ -227,7 +227,9 @@ TEST(GridPlannerCost, DroneMeanPathCostWithinFivePercentOfTreeBrute) {
       mean(g), mean(b), 100 * rel, g.size());
   RecordProperty("mean_cost_grid", std::to_string(mean(g)));
   RecordProperty("mean_cost_tree_brute", std::to_string(mean(b)));
-  EXPECT_LE(std::abs(rel), 0.05);
+  // The approximate search must not cost path quality: at most 5% above tree-brute's mean. It
+  // may come out below it (different trees; single tasks differ by tens of percent).
+  EXPECT_LE(rel, 0.05);
 }
 
 }  // namespace

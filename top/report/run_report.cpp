@@ -100,7 +100,7 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
   report["fifos"] = fifos;
 
   // Bounds: a unit class cannot finish its work faster than its busy cycles spread over all its
-  // units; a memory not faster than its accesses spread over its ports.
+  // units; a memory not faster than its busiest port group's accesses spread over its ports.
   std::map<std::string, std::pair<std::int64_t, int>> by_kind;
   Json units = Json::array();
   for (const UnitStats& u : sim.units) {
@@ -126,13 +126,15 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
     }
   }
   for (const MemoryStats& m : sim.memories) {
+    // Each port group (a hash memory's Grid and Linked Memory) has its own ports: the memory
+    // cannot be faster than its busiest group's accesses spread over them.
     Json banks = Json::object();
-    std::int64_t accesses = 0;
+    std::int64_t busiest = 0;
     for (const BankStats& b : m.banks) {
       banks[b.name] = {{"reads", b.reads}, {"writes", b.writes}};
-      accesses += b.reads + b.writes;
+      busiest = std::max(busiest, b.reads + b.writes);
     }
-    const double b = static_cast<double>(accesses) / m.ports;
+    const double b = static_cast<double>(busiest) / m.ports;
     memories.push_back({{"name", m.name},
                         {"ports", m.ports},
                         {"latency", m.latency},

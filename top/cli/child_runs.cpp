@@ -1,0 +1,52 @@
+#include "top/cli/child_runs.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <thread>
+
+#include "models/util/atomic_file.h"
+#include "models/util/input_error.h"
+
+namespace scalempa {
+
+std::string self_path(const std::string& who) {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) throw InputError(who + ": cannot find its own program (/proc/self/exe)");
+  buf[n] = '\0';
+  return buf;
+}
+
+nlohmann::ordered_json run_child(const std::string& who, const std::string& command,
+                                 const std::string& report) {
+  if (std::system((command + " > /dev/null").c_str()) != 0)
+    throw InputError(who + ": failed: " + command);
+  return nlohmann::ordered_json::parse(read_file(report));
+}
+
+std::vector<nlohmann::ordered_json> run_children(const std::string& who,
+                                                 const std::vector<ChildRun>& runs, int jobs,
+                                                 std::vector<std::string>* errors) {
+  std::vector<nlohmann::ordered_json> results(runs.size());
+  errors->assign(runs.size(), "");
+  std::atomic<std::size_t> next{0};
+  // Each worker thread only waits for its child process; the results land in their own slots,
+  // so the output does not depend on which finished first.
+  auto worker = [&] {
+    for (std::size_t i = next++; i < runs.size(); i = next++) {
+      try {
+        results[i] = run_child(who, runs[i].command, runs[i].report);
+      } catch (const std::exception& e) {
+        (*errors)[i] = e.what();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  return results;
+}
+
+}  // namespace scalempa

@@ -1,0 +1,29 @@
+#pragma once
+// Benchmarks run many simulations, and SystemC elaborates once per process: each run is a child
+// process of this very program, its report read back as JSON.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace scalempa {
+
+// This program's own path (to start it again with other arguments).
+std::string self_path(const std::string& who);
+
+// Runs `command` (its stdout discarded) and returns the JSON report it wrote to `report`.
+// Throws InputError naming `who` and the command if it fails.
+nlohmann::ordered_json run_child(const std::string& who, const std::string& command,
+                                 const std::string& report);
+
+// Runs every command, up to `jobs` at a time; result i belongs to command i. A failed command's
+// result is null and its error is in `errors[i]`.
+struct ChildRun {
+  std::string command;
+  std::string report;
+};
+std::vector<nlohmann::ordered_json> run_children(const std::string& who,
+                                                 const std::vector<ChildRun>& runs, int jobs,
+                                                 std::vector<std::string>* errors);
+
+}  // namespace scalempa

@@ -1,0 +1,174 @@
+// scalempa bench-resources CONFIG [--tasks N] [-j N] [--out FILE.md] [--json FILE] [--set ...]
+//
+// A benchmark, not a test (issue 10): the resource sensitivity of one design. It runs the design
+// as configured, then with each resource halved and doubled (every memory's ports and latency,
+// the lanes and units of every module, every FIFO's depth), each run in its own process
+// (SystemC elaborates once per process), and tabulates the cycles against the baseline beside
+// whether the baseline's report called that resource binding. The house rule it shows: doubling
+// the binding resource must cut cycles visibly, halving one with slack must hardly change them.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "models/util/atomic_file.h"
+#include "models/util/input_error.h"
+#include "top/cli/args.h"
+#include "top/cli/child_runs.h"
+#include "top/cli/commands.h"
+
+namespace scalempa {
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+// A resource: its key under `architecture.` and the names its report bound goes by (a unit kind
+// or a memory's name suffix). FIFOs have no bound of their own.
+struct Resource {
+  std::string key;
+  std::vector<std::string> bounds;
+};
+
+std::vector<Resource> resources(const Json& arch) {
+  std::vector<Resource> out;
+  for (const auto& [name, m] : arch["memories"].items()) {
+    for (const char* knob : {"ports", "latency", "banks"}) {
+      if (m.contains(knob)) out.push_back({"memories." + name + "." + knob, {name + "_memory"}});
+    }
+  }
+  out.push_back({"neighbor_search.lanes", {"ns_steer"}});
+  out.push_back({"neighbor_search.distance_units", {"ns_distance"}});
+  out.push_back({"collision_check.units", {"cc_kinematics", "cc_cells", "cc_collector", "sat"}});
+  out.push_back({"collision_check.sat_units", {"sat"}});
+  out.push_back({"tree_refinement.cost_units", {"tr_refine"}});
+  for (const auto& [name, depth] : arch["fifos"].items()) out.push_back({"fifos." + name, {}});
+  return out;
+}
+
+const Json& at_key(const Json& arch, const std::string& key) {
+  const Json* j = &arch;
+  std::istringstream parts(key);
+  for (std::string part; std::getline(parts, part, '.');) j = &(*j)[part];
+  return *j;
+}
+
+bool binds(const Resource& r, const std::string& binding) {
+  for (const std::string& b : r.bounds) {
+    if (binding == b) return true;
+    if (binding.size() >= b.size() && binding.compare(binding.size() - b.size(), b.size(), b) == 0)
+      return true;
+  }
+  return false;
+}
+
+std::string change(double cycles, double base) {
+  std::ostringstream s;
+  s << std::showpos << std::fixed << std::setprecision(1) << 100.0 * (cycles - base) / base << "%";
+  return s.str();
+}
+
+}  // namespace
+
+int cmd_bench_resources(int argc, char** argv) {
+  const Args args(argc, argv, 2, {"--tasks", "-j", "--out", "--json"}, {});
+  if (args.positional().size() != 1) throw InputError("bench-resources: expected one CONFIG");
+  const std::string config = args.positional()[0];
+  const long long tasks = args.integer("--tasks", 4);
+  const long long jobs = args.integer("-j", 2);
+  if (tasks < 1) throw InputError("--tasks: must be >= 1");
+  if (jobs < 1) throw InputError("-j: must be >= 1");
+  const std::string who = "bench-resources";
+  const std::string exe = self_path(who);
+  std::string sets = " --no-wall-time --set workload.tasks=" + std::to_string(tasks);
+  for (const std::string& s : args.sets()) sets += " --set '" + s + "'";
+  const fs::path dir =
+      fs::temp_directory_path() / ("scalempa-bench-resources-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto run_of = [&](const std::string& tag, const std::string& extra) {
+    const std::string report = (dir / (tag + ".json")).string();
+    return ChildRun{exe + " run '" + config + "' --report " + report + sets + extra, report};
+  };
+
+  std::cerr << who << ": baseline\n";
+  const Json base = run_child(who, run_of("base", "").command, (dir / "base.json").string());
+  const Json& arch = base["config"]["architecture"];
+  const double base_cycles = base["bounds"]["simulated_cycles"].get<double>();
+  const std::string binding = base["bounds"]["binding_resource"].get<std::string>();
+
+  struct Point {
+    Resource resource;
+    int value, half, twice;
+  };
+  std::vector<Point> points;
+  std::vector<ChildRun> runs;
+  for (const Resource& r : resources(arch)) {
+    const int v = at_key(arch, r.key).get<int>();
+    if (v < 1) continue;  // an unbanked memory (banks 0) has nothing to halve or double
+    Point p{r, v, std::max(1, v / 2), 2 * v};
+    runs.push_back(run_of(std::to_string(points.size()) + "-half",
+                          " --set architecture." + r.key + "=" + std::to_string(p.half)));
+    runs.push_back(run_of(std::to_string(points.size()) + "-double",
+                          " --set architecture." + r.key + "=" + std::to_string(p.twice)));
+    points.push_back(p);
+  }
+  std::cerr << who << ": " << runs.size() << " runs, " << jobs << " at a time\n";
+  std::vector<std::string> errors;
+  const std::vector<Json> results = run_children(who, runs, static_cast<int>(jobs), &errors);
+  fs::remove_all(dir);
+
+  std::ostringstream table;
+  table << "Baseline `" << config << "`, " << tasks << " tasks: " << std::fixed
+        << std::setprecision(0) << base_cycles << " cycles, binding " << binding
+        << ", schedule efficiency " << std::setprecision(2)
+        << base["bounds"]["schedule_efficiency"].get<double>() << "\n\n"
+        << "| resource (architecture.) | value | half | cycles at half | double | cycles at "
+           "double | binding |\n"
+        << "| --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  Json raw = Json::array();
+  auto cell = [&](std::size_t i, int value, int base_value) -> std::string {
+    if (value == base_value) return "—";
+    if (!errors[i].empty()) return "failed";
+    const double c = results[i]["bounds"]["simulated_cycles"].get<double>();
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(0) << c << " (" << change(c, base_cycles) << ")";
+    return s.str();
+  };
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Point& p = points[k];
+    table << "| " << p.resource.key << " | " << p.value << " | " << p.half << " | "
+          << cell(2 * k, p.half, p.value) << " | " << p.twice << " | "
+          << cell(2 * k + 1, p.twice, p.value) << " | "
+          << (binds(p.resource, binding) ? "**yes**" : "no") << " |\n";
+    Json row = {
+        {"resource", p.resource.key}, {"value", p.value}, {"binding", binds(p.resource, binding)}};
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t i = 2 * k + static_cast<std::size_t>(side);
+      const char* name = side == 0 ? "half" : "double";
+      row[name] = {
+          {"value", side == 0 ? p.half : p.twice},
+          {"cycles", errors[i].empty() ? results[i]["bounds"]["simulated_cycles"] : Json(nullptr)},
+          {"error", errors[i]}};
+    }
+    raw.push_back(row);
+  }
+  std::cout << table.str();
+  if (args.has("--out")) write_file_atomically(args.get("--out"), table.str());
+  if (args.has("--json")) {
+    const Json doc = {{"config", config},
+                      {"tasks", tasks},
+                      {"baseline_cycles", base_cycles},
+                      {"binding_resource", binding},
+                      {"resources", raw}};
+    write_file_atomically(args.get("--json"), doc.dump(1) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace scalempa
