@@ -11,7 +11,9 @@ Args::Args(int argc, char** argv, int first, const std::set<std::string>& with_v
            const std::set<std::string>& switches) {
   for (int i = first; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a.rfind("--", 0) != 0) {
+    // Options are --long, or a short one a command names itself (-j); anything else is
+    // positional (a config path may well start with one dash).
+    if (a.rfind("--", 0) != 0 && !with_value.count(a) && !switches.count(a)) {
       positional_.push_back(a);
       continue;
     }

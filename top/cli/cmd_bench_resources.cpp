@@ -39,9 +39,10 @@ struct Resource {
 std::vector<Resource> resources(const Json& arch) {
   std::vector<Resource> out;
   for (const auto& [name, m] : arch["memories"].items()) {
-    for (const char* knob : {"ports", "latency", "banks"}) {
-      if (m.contains(knob)) out.push_back({"memories." + name + "." + knob, {name + "_memory"}});
-    }
+    // Latency is no throughput: doubling it costs time whether or not the memory binds.
+    out.push_back({"memories." + name + ".ports", {name + "_memory"}});
+    out.push_back({"memories." + name + ".latency", {}});
+    if (m.contains("banks")) out.push_back({"memories." + name + ".banks", {name + "_memory"}});
   }
   out.push_back({"neighbor_search.lanes", {"ns_steer"}});
   out.push_back({"neighbor_search.distance_units", {"ns_distance"}});
@@ -66,6 +67,15 @@ bool binds(const Resource& r, const std::string& binding) {
       return true;
   }
   return false;
+}
+
+// "yes" for the binding resource, "with it" for one the report says binds within 10% of it.
+std::string binding_mark(const Resource& r, const Json& bounds) {
+  if (binds(r, bounds["binding_resource"].get<std::string>())) return "**yes**";
+  for (const auto& name : bounds["co_binding"]) {
+    if (binds(r, name.get<std::string>())) return "with it";
+  }
+  return "no";
 }
 
 std::string change(double cycles, double base) {
@@ -118,6 +128,16 @@ int cmd_bench_resources(int argc, char** argv) {
                           " --set architecture." + r.key + "=" + std::to_string(p.twice)));
     points.push_back(p);
   }
+  // A balanced design binds on several resources at once; doubling all of them together shows
+  // what doubling only one cannot.
+  std::string together, together_sets;
+  for (const Point& p : points) {
+    if (binding_mark(p.resource, base["bounds"]) == "no") continue;
+    together += (together.empty() ? "" : " + ") + p.resource.key;
+    together_sets += " --set architecture." + p.resource.key + "=" + std::to_string(p.twice);
+  }
+  const bool several = together.find(" + ") != std::string::npos;
+  if (several) runs.push_back(run_of("together", together_sets));
   std::cerr << who << ": " << runs.size() << " runs, " << jobs << " at a time\n";
   std::vector<std::string> errors;
   const std::vector<Json> results = run_children(who, runs, static_cast<int>(jobs), &errors);
@@ -144,8 +164,8 @@ int cmd_bench_resources(int argc, char** argv) {
     const Point& p = points[k];
     table << "| " << p.resource.key << " | " << p.value << " | " << p.half << " | "
           << cell(2 * k, p.half, p.value) << " | " << p.twice << " | "
-          << cell(2 * k + 1, p.twice, p.value) << " | "
-          << (binds(p.resource, binding) ? "**yes**" : "no") << " |\n";
+          << cell(2 * k + 1, p.twice, p.value) << " | " << binding_mark(p.resource, base["bounds"])
+          << " |\n";
     Json row = {
         {"resource", p.resource.key}, {"value", p.value}, {"binding", binds(p.resource, binding)}};
     for (int side = 0; side < 2; ++side) {
@@ -157,6 +177,11 @@ int cmd_bench_resources(int argc, char** argv) {
           {"error", errors[i]}};
     }
     raw.push_back(row);
+  }
+  if (several) {
+    const std::size_t i = runs.size() - 1;
+    table << "\nAll binding resources doubled together (" << together << "): " << cell(i, 0, 1)
+          << "\n";
   }
   std::cout << table.str();
   if (args.has("--out")) write_file_atomically(args.get("--out"), table.str());

@@ -76,6 +76,7 @@ std::vector<int> parse_list(const std::string& text) {
 
 int cmd_bench_sim(int argc, char** argv) {
   const Args args(argc, argv, 2, {"--tasks", "-j", "--parallelism", "--out", "--json"}, {});
+  if (!args.positional().empty()) throw InputError("bench-sim: takes no positional arguments");
   const long long tasks = args.integer("--tasks", 10);
   const long long jobs = args.integer("-j", 1);
   if (tasks < 1) throw InputError("--tasks: must be >= 1");

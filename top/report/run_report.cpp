@@ -149,10 +149,22 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
     }
   }
   report["memories"] = memories;
+  // Resources within 10% of the binding one bind with it: a balanced design (the obstacle grid's
+  // ports against the cell generators that feed them) gains little from doubling only one.
+  std::vector<std::pair<double, std::string>> close;
+  for (const Json* group : {&compute, &memory}) {
+    for (const auto& [name, b] : group->items()) {
+      if (b.get<double>() >= 0.9 * bound) close.emplace_back(-b.get<double>(), name);
+    }
+  }
+  std::sort(close.begin(), close.end());
+  Json co_binding = Json::array();
+  for (const auto& c : close) co_binding.push_back(c.second);
   report["bounds"] = {{"simulated_cycles", sim.total_cycles},
                       {"compute_bound_cycles", compute_bound},
                       {"memory_bound_cycles", memory_bound},
                       {"binding_resource", binding},
+                      {"co_binding", co_binding},
                       {"schedule_efficiency", bound / total},
                       {"compute", compute},
                       {"memory", memory}};
@@ -183,7 +195,13 @@ std::string run_summary_text(const Json& report) {
     << " simulated, bounds " << b["compute_bound_cycles"].get<double>() << " compute / "
     << b["memory_bound_cycles"].get<double>()
     << " memory; binding: " << b["binding_resource"].get<std::string>() << std::setprecision(3)
-    << " (schedule efficiency " << b["schedule_efficiency"].get<double>() << ")\n";
+    << " (schedule efficiency " << b["schedule_efficiency"].get<double>() << ")";
+  if (b["co_binding"].size() > 1) {
+    o << "; binding with it (within 10%):";
+    for (std::size_t i = 1; i < b["co_binding"].size(); ++i)
+      o << " " << b["co_binding"][i].get<std::string>();
+  }
+  o << "\n";
   if (report.contains("host")) {
     o << std::setprecision(2) << "  host: " << report["host"]["wall_seconds"].get<double>()
       << " s, " << std::setprecision(0) << report["host"]["iterations_per_second"].get<double>()
