@@ -4,8 +4,9 @@
 // and readers on an empty one. With backpressure on (MatchLib Pacer style) a write is refused
 // for a random number of cycles with a set probability: timing changes, data never does.
 #include <cstdint>
-#include <deque>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <systemc>
 
@@ -51,32 +52,18 @@ class BoundedFifo : public sc_core::sc_prim_channel,
                     public FifoProbe {
  public:
   BoundedFifo(const char* name, int depth, const Clock& clock, const BackpressureSettings& bp)
-      : sc_core::sc_prim_channel(name), depth_(depth), clock_(clock), bp_(bp), rng_(bp.seed) {}
+      : sc_core::sc_prim_channel(name),
+        depth_(depth),
+        clock_(clock),
+        bp_(bp),
+        rng_(bp.seed),
+        ring_(static_cast<std::size_t>(depth > 0 ? depth : 1)) {}
 
-  void write(const T& value) override {
-    if (bp_.probability > 0 && rng_.uniform() < bp_.probability) {
-      const auto k =
-          1 + static_cast<std::int64_t>(rng_.below(static_cast<std::uint64_t>(bp_.max_cycles)));
-      counts_.backpressure_cycles += k;
-      clock_.wait(k);
-    }
-    while (static_cast<int>(queue_.size()) >= depth_) {
-      const std::int64_t t0 = clock_.now();
-      ++waiting_writers_;
-      sc_core::wait(read_event_);
-      --waiting_writers_;
-      counts_.full_stall_cycles += clock_.now() - t0;
-    }
-    account();
-    queue_.push_back(value);
-    occupancy_ = static_cast<int>(queue_.size());
-    if (occupancy_ > counts_.max_occupancy) counts_.max_occupancy = occupancy_;
-    ++counts_.writes;
-    write_event_.notify(sc_core::SC_ZERO_TIME);
-  }
+  void write(const T& value) override { put(value); }
+  void write(T&& value) override { put(std::move(value)); }
 
   T read() override {
-    while (queue_.empty()) {
+    while (count_ == 0) {
       const std::int64_t t0 = clock_.now();
       ++waiting_readers_;
       sc_core::wait(write_event_);
@@ -84,10 +71,11 @@ class BoundedFifo : public sc_core::sc_prim_channel,
       counts_.empty_stall_cycles += clock_.now() - t0;
     }
     account();
-    T value = std::move(queue_.front());
-    queue_.pop_front();
+    T value = std::move(ring_[head_]);
+    head_ = head_ + 1 == ring_.size() ? 0 : head_ + 1;
+    --count_;
     ++counts_.reads;
-    occupancy_ = static_cast<int>(queue_.size());
+    occupancy_ = static_cast<int>(count_);
     read_event_.notify(sc_core::SC_ZERO_TIME);
     return value;
   }
@@ -97,20 +85,47 @@ class BoundedFifo : public sc_core::sc_prim_channel,
     s.name = name();
     s.depth = depth_;
     const sc_core::sc_time now = sc_core::sc_time_stamp();
-    const double area = area_ + static_cast<double>(queue_.size()) * (now - last_).to_seconds();
+    const double area = area_ + static_cast<double>(count_) * (now - last_).to_seconds();
     s.mean_occupancy = now.to_seconds() > 0 ? area / now.to_seconds() : 0.0;
     return s;
   }
-  int size() const override { return static_cast<int>(queue_.size()); }
+  int size() const override { return static_cast<int>(count_); }
   int waiting_writers() const override { return waiting_writers_; }
   int waiting_readers() const override { return waiting_readers_; }
   int& occupancy() override { return occupancy_; }
 
  private:
+  // Stores the value once there is room (copied or moved as written, at that moment).
+  template <class U>
+  void put(U&& value) {
+    if (bp_.probability > 0 && rng_.uniform() < bp_.probability) {
+      const auto k =
+          1 + static_cast<std::int64_t>(rng_.below(static_cast<std::uint64_t>(bp_.max_cycles)));
+      counts_.backpressure_cycles += k;
+      clock_.wait(k);
+    }
+    while (static_cast<int>(count_) >= depth_) {
+      const std::int64_t t0 = clock_.now();
+      ++waiting_writers_;
+      sc_core::wait(read_event_);
+      --waiting_writers_;
+      counts_.full_stall_cycles += clock_.now() - t0;
+    }
+    account();
+    std::size_t tail = head_ + count_;
+    if (tail >= ring_.size()) tail -= ring_.size();
+    ring_[tail] = std::forward<U>(value);
+    ++count_;
+    occupancy_ = static_cast<int>(count_);
+    if (occupancy_ > counts_.max_occupancy) counts_.max_occupancy = occupancy_;
+    ++counts_.writes;
+    write_event_.notify(sc_core::SC_ZERO_TIME);
+  }
+
   // Integrates occupancy over time for the time-weighted mean.
   void account() {
     const sc_core::sc_time now = sc_core::sc_time_stamp();
-    area_ += static_cast<double>(queue_.size()) * (now - last_).to_seconds();
+    area_ += static_cast<double>(count_) * (now - last_).to_seconds();
     last_ = now;
   }
 
@@ -118,7 +133,11 @@ class BoundedFifo : public sc_core::sc_prim_channel,
   const Clock& clock_;
   BackpressureSettings bp_;
   Rng rng_;
-  std::deque<T> queue_;
+  // The queue: a ring of `depth` slots, allocated once (a deque allocates as it grows); the
+  // oldest entry at head_.
+  std::vector<T> ring_;
+  std::size_t head_ = 0;
+  std::size_t count_ = 0;
   sc_core::sc_event write_event_, read_event_;
   int occupancy_ = 0;
   int waiting_writers_ = 0;

@@ -16,6 +16,9 @@ template <class T>
 class FifoWriteIf : public virtual sc_core::sc_interface {
  public:
   virtual void write(const T& value) = 0;
+  // A temporary or moved-from payload is moved into the channel instead of copied, so its
+  // vectors travel without reallocating. A channel that cannot move falls back to the copy.
+  virtual void write(T&& value) { write(static_cast<const T&>(value)); }
 };
 
 template <class T>

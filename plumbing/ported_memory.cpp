@@ -63,7 +63,7 @@ std::int64_t PortedMemory::book_run(const AccessExtension& ext, bool write, std:
 std::int64_t PortedMemory::book_chains(const AccessChains& chains, std::int64_t arrival) {
   std::int64_t done = arrival;
   std::int64_t ready = arrival;
-  std::vector<int> started(banks_.size(), 0);  // chains begun per group, for their earliest issue
+  started_.assign(banks_.size(), 0);  // chains begun per group, for their earliest issue
   for (const AccessChains::Step& s : chains.steps()) {
     const auto g = static_cast<std::size_t>(s.group);
     for (int i = 0; i < s.count; ++i) {
@@ -72,7 +72,7 @@ std::int64_t PortedMemory::book_chains(const AccessChains& chains, std::int64_t 
         // Chains are independent: each may issue once its address is known; the k-th chain of
         // a group could at best issue k / ports cycles after that.
         const std::int64_t from = arrival + s.not_before;
-        ready = book(s.group, from, from + started[g]++ / config_.ports, address, s.write);
+        ready = book(s.group, from, from + started_[g]++ / config_.ports, address, s.write);
       } else {
         ready = book(s.group, ready, ready, address, s.write);
       }
@@ -110,12 +110,13 @@ void PortedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc
 }
 
 std::int64_t MemoryLink::transport(const Clock& clock, AccessExtension& ext, bool write) {
-  tlm::tlm_generic_payload trans;
+  tlm::tlm_generic_payload& trans = trans_;
   trans.set_extension(&ext);
   trans.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
   trans.set_address(0);
   trans.set_data_ptr(nullptr);
   trans.set_data_length(0);
+  trans.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
   socket->b_transport(trans, delay);
   trans.clear_extension(&ext);

@@ -105,6 +105,7 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   std::vector<BankStats> banks_;
   std::vector<SlotCalendar> calendars_;  // per port group
   std::vector<std::int64_t> queue_cycles_;
+  std::vector<int> started_;  // book_chains' chains begun per group, kept to avoid reallocating
 };
 
 // Bank numbers of the hash-grid memories.
@@ -148,6 +149,9 @@ class MemoryLink {
   std::int64_t transport(const Clock& clock, AccessExtension& ext, bool write);
 
   std::string memory_;
+  // One payload, reused: constructing one allocates its extension array. The memory's
+  // b_transport never waits, so no two transactions of this link are in flight at once.
+  tlm::tlm_generic_payload trans_;
 };
 
 }  // namespace scalempa

@@ -2,14 +2,13 @@
 
 namespace scalempa {
 
-void TraceRecorder::record(const std::string& module, const std::string& unit,
-                           const std::string& name, std::int64_t start, std::int64_t end,
-                           int sample) {
-  if (!active()) return;
-  const int pid = pids_.emplace(module, static_cast<int>(pids_.size()) + 1).first->second;
-  const auto key = std::make_pair(pid, unit);
+void TraceRecorder::store(std::string_view module, std::string_view unit, std::string_view name,
+                          std::int64_t start, std::int64_t end, int sample) {
+  const int pid =
+      pids_.emplace(std::string(module), static_cast<int>(pids_.size()) + 1).first->second;
+  const auto key = std::make_pair(pid, std::string(unit));
   const int tid = tids_.emplace(key, static_cast<int>(tids_.size()) + 1).first->second;
-  events_.push_back({pid, tid, name, start, end, task_, batch_, sample});
+  events_.push_back({pid, tid, std::string(name), start, end, task_, batch_, sample});
 }
 
 nlohmann::ordered_json TraceRecorder::to_json(double clock_mhz) const {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,14 +32,19 @@ class TraceRecorder {
     return enabled_ && (window_.task < 0 || window_.task == task_) &&
            batch_ >= window_.first_batch && batch_ <= window_.last_batch;
   }
-  // A transaction of `unit` (a thread of `module`) from cycle start to end.
-  void record(const std::string& module, const std::string& unit, const std::string& name,
-              std::int64_t start, std::int64_t end, int sample = -1);
+  // A transaction of `unit` (a thread of `module`) from cycle start to end. Views, and the
+  // window checked inline, so a call outside the window builds no string.
+  void record(std::string_view module, std::string_view unit, std::string_view name,
+              std::int64_t start, std::int64_t end, int sample = -1) {
+    if (active()) store(module, unit, name, start, end, sample);
+  }
   std::size_t events() const { return events_.size(); }
 
   nlohmann::ordered_json to_json(double clock_mhz) const;
 
  private:
+  void store(std::string_view module, std::string_view unit, std::string_view name,
+             std::int64_t start, std::int64_t end, int sample);
   struct Event {
     int pid, tid;
     std::string name;

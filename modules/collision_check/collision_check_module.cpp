@@ -27,7 +27,10 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
                       ctx.unit(p + ".kinematics", "cc_kinematics"),
                       ctx.unit(p + ".sat", "sat"),
                       p,
-                      {}});
+                      {},
+                      p + ".gather",
+                      p + ".load",
+                      p + ".sat"});
   }
   // A check point: the robot's forward kinematics (adders in the 3/4 ratio of a 3x4 transform
   // product); a link box written to the link registers; a full SAT test (all 15 axes in the
@@ -177,8 +180,7 @@ void CollisionCheckModule::gather_stage(int unit) {
     Point p = U.to_gather->read();
     const std::int64_t t0 = ctx_.clock.now();
     gather(p, unit);
-    ctx_.trace.record("collision_check", U.name + ".gather", "obstacle gather", t0,
-                      ctx_.clock.now());
+    ctx_.trace.record("collision_check", U.gather_trace, "obstacle gather", t0, ctx_.clock.now());
     U.to_load->write(std::move(p));
   }
 }
@@ -194,7 +196,7 @@ void CollisionCheckModule::load_stage(int unit) {
       for (int id : c) U.loads.single(0, false, id);
     const std::int64_t t0 = ctx_.clock.now();
     obb_memory.access_chains(ctx_.clock, U.loads);
-    ctx_.trace.record("collision_check", U.name + ".load", "OBB load", t0, ctx_.clock.now());
+    ctx_.trace.record("collision_check", U.load_trace, "OBB load", t0, ctx_.clock.now());
     U.to_sat->write(std::move(p));
   }
 }
@@ -229,8 +231,8 @@ void CollisionCheckModule::sat_stage(int unit) {
       }
     }
     U.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
-    ctx_.trace.record("collision_check", U.name + ".sat",
-                      collided ? "SAT (collision)" : "SAT (free)", t0, ctx_.clock.now());
+    ctx_.trace.record("collision_check", U.sat_trace, collided ? "SAT (collision)" : "SAT (free)",
+                      t0, ctx_.clock.now());
     point_done(p, collided);
   }
 }

@@ -86,6 +86,8 @@ class CollisionCheckModule : public CollisionCheckIf {
     UnitActivity* sat;
     std::string name;
     AccessChains loads;  // the load stage's OBB reads, rebuilt per point
+    // The stages' trace names, built once rather than per point.
+    std::string gather_trace, load_trace, sat_trace;
   };
   BoundedFifo<Point>* points_;  // the shared check-point queue: the module's input FIFO
   std::vector<Unit> units_;

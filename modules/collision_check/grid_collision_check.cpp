@@ -47,7 +47,10 @@ class GridCollisionCheck : public CollisionCheckModule {
                          ctx.unit(p + ".collector", "cc_collector"),
                          {},
                          {},
-                         0});
+                         0,
+                         p + ".cells",
+                         p + ".collect",
+                         p + ".collector"});
     }
     for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
       sc_core::sc_spawn([this, u] { cell_stage(u); }, sc_core::sc_gen_unique_name("cells"));
@@ -112,6 +115,7 @@ class GridCollisionCheck : public CollisionCheckModule {
     // unit has its own, as each has its own collector.
     std::vector<std::uint32_t> seen;
     std::uint32_t stamp;
+    std::string cells_trace, collect_trace, collector_trace;  // built once, not per point
   };
 
   void cell_stage(int unit) {
@@ -130,8 +134,7 @@ class GridCollisionCheck : public CollisionCheckModule {
       actions_.count(link_aabb_, static_cast<std::int64_t>(g.point.links.size()));
       actions_.count(cell_, cells);
       S.cells->work(ctx_.clock, cells * ctx_.arch.collision_check.cell_latency);
-      ctx_.trace.record("collision_check", unit_name(unit) + ".cells", "obstacle cells", t0,
-                        ctx_.clock.now());
+      ctx_.trace.record("collision_check", S.cells_trace, "obstacle cells", t0, ctx_.clock.now());
       S.to_collect->write(std::move(g));
     }
   }
@@ -157,7 +160,7 @@ class GridCollisionCheck : public CollisionCheckModule {
         }
       }
       grid_memory.access_chains(ctx_.clock, S.chains);
-      ctx_.trace.record("collision_check", unit_name(unit) + ".collect", "obstacle addresses", t0,
+      ctx_.trace.record("collision_check", S.collect_trace, "obstacle addresses", t0,
                         ctx_.clock.now());
       S.to_collector->write(std::move(g));
     }
@@ -182,7 +185,7 @@ class GridCollisionCheck : public CollisionCheckModule {
       }
       actions_.count(collected_, collected);
       S.collector->work(ctx_.clock, collected);  // one ID compared per cycle
-      ctx_.trace.record("collision_check", unit_name(unit) + ".collector", "obstacle collector", t0,
+      ctx_.trace.record("collision_check", S.collector_trace, "obstacle collector", t0,
                         ctx_.clock.now());
       gather_output(unit)->write(std::move(p));
     }

@@ -16,7 +16,8 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
     lanes_.push_back({ctx.fifo<Item>(p + "_collect", f.ns_collect),
                       ctx.fifo<Item>(p + "_distance", f.ns_distance),
                       ctx.fifo<Item>(p + "_finish", f.ns_finish),
-                      ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".steer", "ns_steer"), p});
+                      ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".steer", "ns_steer"), p,
+                      p + ".lookup", p + ".collect", p + ".distance", p + ".steer"});
   }
   chunks_ = ctx.fifo<Chunk>("ns_chunks", f.ns_chunks);
   for (int u = 0; u < ctx.arch.neighbor_search.distance_units; ++u)
@@ -108,10 +109,10 @@ void NeighborSearchModule::lookup_stage(int lane) {
     L.lookup->busy_flag() = false;
     L.lookup->add_busy(ctx_.clock.now() - item.start);
     ctx_.trace.record(
-        "neighbor_search", L.name + ".lookup",
+        "neighbor_search", L.lookup_trace,
         item.job.kind == SearchJob::kNearest ? "nearest lookup" : "neighborhood lookup", item.start,
         ctx_.clock.now(), item.job.candidate.index);
-    L.to_collect->write(item);
+    L.to_collect->write(std::move(item));
   }
 }
 
@@ -122,9 +123,9 @@ void NeighborSearchModule::collect_stage(int lane) {
     const std::int64_t t0 = ctx_.clock.now();
     // Candidate configurations are independent reads: a burst.
     tree_memory.access(ctx_.clock, 0, item.found.candidates, false, false);
-    ctx_.trace.record("neighbor_search", L.name + ".collect", "candidate collection", t0,
+    ctx_.trace.record("neighbor_search", L.collect_trace, "candidate collection", t0,
                       ctx_.clock.now(), item.job.candidate.index);
-    L.to_distance->write(item);
+    L.to_distance->write(std::move(item));
   }
 }
 
@@ -143,9 +144,9 @@ void NeighborSearchModule::distance_stage(int lane) {
       chunks_->write({lane, std::min(chunk, n - first), item.job.candidate.index});
     while (L.pending > 0) sc_core::wait(*L.chunks_done);
     ctx_.clock.wait(L.ready - ctx_.clock.now());  // the last results leave the pipeline
-    ctx_.trace.record("neighbor_search", L.name + ".distance", "distance", t0, ctx_.clock.now(),
+    ctx_.trace.record("neighbor_search", L.distance_trace, "distance", t0, ctx_.clock.now(),
                       item.job.candidate.index);
-    L.to_finish->write(item);
+    L.to_finish->write(std::move(item));
   }
 }
 
@@ -178,9 +179,8 @@ void NeighborSearchModule::finish_stage(int lane) {
       t.kernel.steer(c, item.found.nearest);
       actions_.count(steer_);
       L.datapath->work(ctx_.clock, ctx_.arch.neighbor_search.steer_latency);
-      ctx_.trace.record("neighbor_search", L.name + ".steer", "steer", t0, ctx_.clock.now(),
-                        c.index);
-      steered_->write(item.job);
+      ctx_.trace.record("neighbor_search", L.steer_trace, "steer", t0, ctx_.clock.now(), c.index);
+      steered_->write(std::move(item.job));
     } else {
       t.kernel.set_near(c, std::move(item.found.near));
       refinement->write({RefineMessage::kReady, std::move(c)});

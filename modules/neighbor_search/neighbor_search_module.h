@@ -64,6 +64,8 @@ class NeighborSearchModule : public NeighborSearchIf {
     UnitActivity* lookup;
     UnitActivity* datapath;  // steering
     std::string name;
+    // The stages' trace names, built once rather than per job.
+    std::string lookup_trace, collect_trace, distance_trace, steer_trace;
     // The job in the distance stage: tasks still on the units, and the cycle its last results
     // leave a unit's pipeline.
     int pending = 0;

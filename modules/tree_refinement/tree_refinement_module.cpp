@@ -27,7 +27,12 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
   cost_compare_ = actions_.declare("cost_compares", compare);
   cost_update_ = actions_.declare("cost_updates", update);
   sc_core::sc_spawn([this] { input_thread(); }, "input");
+  sc_core::sc_spawn([this] { response_thread(); }, "responses");
   sc_core::sc_spawn([this] { control_thread(); }, "control");
+  // One refiner per candidate of a batch: a candidate's parent and rewire checks do not wait for
+  // another's (its choices read costs no commit changes until the batch's own commit).
+  for (int r = 0; r < std::max(1, ctx.planner.batch_size()); ++r)
+    sc_core::sc_spawn([this] { refiner_thread(); }, sc_core::sc_gen_unique_name("refiner"));
 }
 
 ModuleDesign TreeRefinementModule::inventory() const {
@@ -86,10 +91,29 @@ int TreeRefinementModule::issue(const std::pair<Config, Config>& motion) {
   return tag;
 }
 
+void TreeRefinementModule::response_thread() {
+  for (;;) {
+    const MotionResponse r = cc_responses->read();
+    --outstanding_;
+    if (abandoned_.erase(r.tag) == 0) responses_[r.tag] = r.free;
+    responded_.notify(sc_core::SC_ZERO_TIME);
+  }
+}
+
 void TreeRefinementModule::take_response() {
-  const MotionResponse r = cc_responses->read();
-  --outstanding_;
-  if (abandoned_.erase(r.tag) == 0) responses_[r.tag] = r.free;
+  // Callers look for their tags in responses_ first; this waits for the next one to land.
+  sc_core::wait(responded_);
+}
+
+void TreeRefinementModule::refiner_thread() {
+  for (;;) {
+    while (to_refine_.empty()) sc_core::wait(refine_queued_);
+    Candidate* c = to_refine_.front();
+    to_refine_.pop_front();
+    refine(*c);
+    --refining_;
+    refined_.notify(sc_core::SC_ZERO_TIME);
+  }
 }
 
 std::vector<bool> TreeRefinementModule::check(
@@ -100,7 +124,8 @@ std::vector<bool> TreeRefinementModule::check(
   while (done < motions.size()) {
     while (tags.size() < motions.size() && outstanding_ < max_in_flight_)
       tags.push_back(issue(motions[tags.size()]));
-    const auto r = responses_.find(tags[done]);
+    // Other refiners may hold every credit: then there is nothing of ours to look for yet.
+    const auto r = done < tags.size() ? responses_.find(tags[done]) : responses_.end();
     if (r == responses_.end()) {
       take_response();
       continue;
@@ -161,7 +186,9 @@ void TreeRefinementModule::refine(Candidate& c) {
   // Cost-to-come and ordering; then per neighbour the rewire cost and its comparison.
   actions_.count(cost_add_, 2 * k);
   actions_.count(cost_compare_, static_cast<std::int64_t>(k) * log_k + k);
+  cost_unit_.lock();
   unit_->work(ctx_.clock, 1 + (k + width - 1) / width + (k * log_k + width - 1) / width);
+  cost_unit_.unlock();
   // The parent: the options cheaper than x_nearest (whose motion is known free) are checked
   // together, and the first free one in cost order is the kernel's choice.
   const std::vector<ParentOption> options = t.kernel.parent_options(c);
@@ -172,7 +199,9 @@ void TreeRefinementModule::refine(Candidate& c) {
   }
   t.kernel.take_parent(c, options[first_free(motions)]);
   const std::vector<int> gains = t.kernel.rewire_gains(c);
+  cost_unit_.lock();
   unit_->work(ctx_.clock, 1 + (k + width - 1) / width);
+  cost_unit_.unlock();
   motions.clear();
   for (int id : gains) motions.emplace_back(c.x_new, t.kernel.tree().q(id));
   const std::vector<bool> free = check(motions);
@@ -232,8 +261,13 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
     RefineMessage m = next_message(b);
     Candidate& slot = candidates[static_cast<std::size_t>(m.candidate.index)];
     slot = std::move(m.candidate);
-    if (!discard && m.kind == RefineMessage::kReady) refine(slot);
+    if (!discard && m.kind == RefineMessage::kReady) {
+      to_refine_.push_back(&slot);
+      ++refining_;
+      refine_queued_.notify(sc_core::SC_ZERO_TIME);
+    }
   }
+  while (refining_ > 0) sc_core::wait(refined_);
   if (!discard) commit(candidates);
   t.kernel.end_batch(b.drawn, b.sat_before, b.dist_before, false);
   t.batch_cycles.add(ctx_.clock.now() - b.start);

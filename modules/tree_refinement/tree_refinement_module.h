@@ -57,7 +57,11 @@ class TreeRefinementModule : public TreeRefinementIf {
   std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions);
   std::size_t first_free(const std::vector<std::pair<Config, Config>>& motions);
   int issue(const std::pair<Config, Config>& motion);
+  // Waits until another response has arrived (the response thread files them by tag).
   void take_response();
+  void response_thread();
+  // Refines the candidates back() queues, several at once; the cost unit is shared.
+  void refiner_thread();
   // Waits for the responses of abandoned checks (before the task ends).
   void drain_checks();
 
@@ -65,7 +69,11 @@ class TreeRefinementModule : public TreeRefinementIf {
   std::int64_t headers_ = 0;  // batch headers received this task
   sc_core::sc_event buffered_, task_start_, task_done_;
   std::map<int, bool> responses_;
-  std::set<int> abandoned_;  // speculative checks issued past the parent, still outstanding
+  sc_core::sc_event responded_, refine_queued_, refined_;
+  std::deque<Candidate*> to_refine_;
+  int refining_ = 0;             // candidates of the batch queued or being refined
+  sc_core::sc_mutex cost_unit_;  // the cost adders and comparators, one refiner at a time
+  std::set<int> abandoned_;      // speculative checks issued past the parent, still outstanding
   int outstanding_ = 0;
   int next_tag_ = 0;
   int max_in_flight_;
