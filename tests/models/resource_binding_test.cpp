@@ -62,21 +62,29 @@ const std::vector<std::string> kPortBound = {
     "architecture.collision_check.sat_units=4",
 };
 
+// `change` (key=value) on `design` cuts the cycles by at least 15%.
+void expect_cut(const std::vector<std::string>& design, const std::string& change) {
+  const Outcome base = run("viperx300", design);
+  const Outcome changed = run("viperx300", with(design, change));
+  EXPECT_LE(changed.cycles, 0.85 * base.cycles) << base.cycles << " -> " << changed.cycles;
+}
+
+// `change` on `design` moves the cycles by under 5%.
+void expect_unchanged(const std::vector<std::string>& design, const std::string& change) {
+  const Outcome base = run("viperx300", design);
+  const Outcome changed = run("viperx300", with(design, change));
+  EXPECT_LT(std::abs(changed.cycles - base.cycles), 0.05 * base.cycles)
+      << base.cycles << " -> " << changed.cycles;
+}
+
 TEST(ResourceBinding, DoublingTheBindingMemoryPortsCutsCycles) {
-  const Outcome base = run("viperx300", kPortBound);
-  ASSERT_TRUE(ends_with(base.binding, "obstacle_hash_grid_memory")) << base.binding;
-  const Outcome doubled =
-      run("viperx300", with(kPortBound, "architecture.memories.obstacle_hash_grid.ports=2"));
-  EXPECT_LE(doubled.cycles, 0.85 * base.cycles) << base.cycles << " -> " << doubled.cycles;
+  ASSERT_TRUE(ends_with(run("viperx300", kPortBound).binding, "obstacle_hash_grid_memory"));
+  expect_cut(kPortBound, "architecture.memories.obstacle_hash_grid.ports=2");
 }
 
 TEST(ResourceBinding, HalvingPortsWithSlackHardlyMatters) {
   // The OBB memory sees one read per collected obstacle: far below its ports.
-  const Outcome base = run("viperx300", kPortBound);
-  const Outcome halved =
-      run("viperx300", with(kPortBound, "architecture.memories.obstacle_obb.ports=1"));
-  EXPECT_LT(std::abs(halved.cycles - base.cycles), 0.05 * base.cycles)
-      << base.cycles << " -> " << halved.cycles;
+  expect_unchanged(kPortBound, "architecture.memories.obstacle_obb.ports=1");
 }
 
 // A design whose SAT units are slow (few multipliers each): collision checking binds.
@@ -86,18 +94,12 @@ const std::vector<std::string> kSatBound = {
 };
 
 TEST(ResourceBinding, DoublingTheBindingCollisionUnitsCutsCycles) {
-  const Outcome base = run("viperx300", kSatBound);
-  ASSERT_EQ(base.binding, "sat");
-  const Outcome doubled = run("viperx300", with(kSatBound, "architecture.collision_check.units=2"));
-  EXPECT_LE(doubled.cycles, 0.85 * base.cycles) << base.cycles << " -> " << doubled.cycles;
+  ASSERT_EQ(run("viperx300", kSatBound).binding, "sat");
+  expect_cut(kSatBound, "architecture.collision_check.units=2");
 }
 
 TEST(ResourceBinding, HalvingTreeMemoryPortsWithSlackHardlyMatters) {
-  const Outcome base = run("viperx300", kSatBound);
-  const Outcome halved =
-      run("viperx300", with(kSatBound, "architecture.memories.exploration_tree.ports=1"));
-  EXPECT_LT(std::abs(halved.cycles - base.cycles), 0.05 * base.cycles)
-      << base.cycles << " -> " << halved.cycles;
+  expect_unchanged(kSatBound, "architecture.memories.exploration_tree.ports=1");
 }
 
 }  // namespace
