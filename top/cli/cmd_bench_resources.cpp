@@ -44,7 +44,7 @@ std::vector<Resource> resources(const Json& arch) {
     out.push_back({"memories." + name + ".latency", {}});
     if (m.contains("banks")) out.push_back({"memories." + name + ".banks", {name + "_memory"}});
   }
-  out.push_back({"neighbor_search.lanes", {"ns_steer"}});
+  out.push_back({"neighbor_search.lanes", {"ns_lookup", "ns_steer"}});
   out.push_back({"neighbor_search.distance_units", {"ns_distance"}});
   out.push_back({"collision_check.units", {"cc_kinematics", "cc_cells", "cc_collector", "sat"}});
   out.push_back({"collision_check.sat_units", {"sat"}});
