@@ -215,11 +215,15 @@ void TreeRefinementModule::refine(Candidate& c) {
 void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
+  // The Exploration Tree Memory's writes are only booked: the node record goes in while the
+  // Grid Search Engine inserts the node into the node grid (another memory), and nothing of
+  // the commit reads them back. The commit ends when the last write is done.
+  std::int64_t written = t0;
   for (Candidate& c : batch) {
     if (!c.alive) continue;
     const int id = t.kernel.add_node(c);
     if (id < 0) break;  // the Exploration Tree Memory is full (the kernel ends the task)
-    tree_memory.access(ctx_.clock, 0, 1, false, true);
+    written = std::max(written, tree_memory.reserve(ctx_.clock, 0, 1, false, true));
     if (!engine->insert(id)) {
       t.kernel.report_memory_full();
       break;
@@ -227,11 +231,13 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
     const int updated = t.kernel.apply_rewires(c);
     actions_.count(cost_update_, updated);
     // Each rewire writes a parent pointer; each node whose cost changed is read and written.
-    tree_memory.access(ctx_.clock, 0, static_cast<int>(c.rewires.size()) + 2 * updated, false,
-                       true);
+    const int rewrites = static_cast<int>(c.rewires.size()) + 2 * updated;
+    if (rewrites > 0)
+      written = std::max(written, tree_memory.reserve(ctx_.clock, 0, rewrites, false, true));
     commit_unit_->work(ctx_.clock, 1 + static_cast<std::int64_t>(c.rewires.size()));
     if (t.kernel.near_goal(c)) t.kernel.connect_goal(c, check({{c.x_new, t.task.goal}})[0]);
   }
+  ctx_.clock.wait(written - ctx_.clock.now());
   ctx_.trace.record("tree_refinement", "tree-update", "commit", t0, ctx_.clock.now());
 }
 
