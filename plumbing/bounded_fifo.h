@@ -76,7 +76,9 @@ class BoundedFifo : public sc_core::sc_prim_channel,
     --count_;
     ++counts_.reads;
     occupancy_ = static_cast<int>(count_);
-    read_event_.notify(sc_core::SC_ZERO_TIME);
+    // Immediate: a blocked writer resumes in this same delta cycle (it re-checks the count
+    // before it waits again), which saves a delta cycle per transfer.
+    read_event_.notify();
     return value;
   }
 
@@ -84,9 +86,9 @@ class BoundedFifo : public sc_core::sc_prim_channel,
     FifoStats s = counts_;
     s.name = name();
     s.depth = depth_;
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
-    const double area = area_ + static_cast<double>(count_) * (now - last_).to_seconds();
-    s.mean_occupancy = now.to_seconds() > 0 ? area / now.to_seconds() : 0.0;
+    const sc_core::sc_time::value_type now = sc_core::sc_time_stamp().value();
+    const double area = area_ + static_cast<double>(count_) * static_cast<double>(now - last_);
+    s.mean_occupancy = now > 0 ? area / static_cast<double>(now) : 0.0;
     return s;
   }
   int size() const override { return static_cast<int>(count_); }
@@ -119,13 +121,14 @@ class BoundedFifo : public sc_core::sc_prim_channel,
     occupancy_ = static_cast<int>(count_);
     if (occupancy_ > counts_.max_occupancy) counts_.max_occupancy = occupancy_;
     ++counts_.writes;
-    write_event_.notify(sc_core::SC_ZERO_TIME);
+    write_event_.notify();  // immediate, as read_event_
   }
 
-  // Integrates occupancy over time for the time-weighted mean.
+  // Integrates occupancy over time for the time-weighted mean, in the kernel's integer time
+  // units (a conversion to seconds on every read and write costs more than the rest of it).
   void account() {
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
-    area_ += static_cast<double>(count_) * (now - last_).to_seconds();
+    const sc_core::sc_time::value_type now = sc_core::sc_time_stamp().value();
+    area_ += static_cast<double>(count_) * static_cast<double>(now - last_);
     last_ = now;
   }
 
@@ -143,8 +146,8 @@ class BoundedFifo : public sc_core::sc_prim_channel,
   int waiting_writers_ = 0;
   int waiting_readers_ = 0;
   FifoStats counts_;  // the counters; name, depth and mean occupancy are filled in by stats()
-  double area_ = 0;
-  sc_core::sc_time last_ = sc_core::SC_ZERO_TIME;
+  double area_ = 0;   // occupancy x kernel time units
+  sc_core::sc_time::value_type last_ = 0;
 };
 
 }  // namespace scalempa

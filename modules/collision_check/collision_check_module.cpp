@@ -126,10 +126,15 @@ void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Con
   for (int k = 1; k < q; ++k) {
     const double s = static_cast<double>(k) / (q - 1);
     Point p;
+    if (!spare_points_.empty()) {
+      p = std::move(spare_points_.back());
+      spare_points_.pop_back();
+    }
     p.motion = motion_id;
     p.q = from + s * (to - from);
     p.margin = margin;
-    points_->write(p);
+    p.start = 0;
+    points_->write(std::move(p));
   }
 }
 
@@ -237,12 +242,19 @@ void CollisionCheckModule::sat_stage(int unit) {
   }
 }
 
-void CollisionCheckModule::point_done(const Point& point, bool collided) {
-  Motion& m = motions_[point.motion];
+void CollisionCheckModule::reset_candidates(Point& point) {
+  point.candidates.resize(point.links.size());
+  for (auto& c : point.candidates) c.clear();
+}
+
+void CollisionCheckModule::point_done(Point& point, bool collided) {
+  const int motion = point.motion;
+  spare_points_.push_back(std::move(point));
+  Motion& m = motions_[motion];
   m.collided |= collided;
   if (--m.remaining > 0) return;
   Motion done = std::move(m);
-  motions_.erase(point.motion);
+  motions_.erase(motion);
   if (done.from_refinement) {
     responses->write({done.tag, !done.collided});
   } else if (done.collided) {

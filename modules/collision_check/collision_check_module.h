@@ -60,6 +60,8 @@ class CollisionCheckModule : public CollisionCheckIf {
   }
   // One full SAT test's operations in the configured formulation.
   SatOpCount sat_cost() const;
+  // Empties a point's per-link lists for a new check point, keeping their storage.
+  static void reset_candidates(Point& point);
 
  private:
   struct Motion {
@@ -76,7 +78,7 @@ class CollisionCheckModule : public CollisionCheckIf {
   void gather_stage(int unit);
   void load_stage(int unit);
   void sat_stage(int unit);
-  void point_done(const Point& point, bool collided);
+  void point_done(Point& point, bool collided);
 
   struct Unit {
     BoundedFifo<Point>* to_gather;
@@ -92,6 +94,9 @@ class CollisionCheckModule : public CollisionCheckIf {
   BoundedFifo<Point>* points_;  // the shared check-point queue: the module's input FIFO
   std::vector<Unit> units_;
   std::map<int, Motion> motions_;
+  // Points whose check is done, kept with their lists' storage for the next ones: a check point
+  // would otherwise allocate its link boxes and candidate lists afresh (host time only).
+  std::vector<Point> spare_points_;
   int next_motion_ = 0;
   ActionCounter::Id check_point_, link_box_, sat_test_;
 };

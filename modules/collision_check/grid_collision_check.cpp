@@ -50,7 +50,8 @@ class GridCollisionCheck : public CollisionCheckModule {
                          0,
                          p + ".cells",
                          p + ".collect",
-                         p + ".collector"});
+                         p + ".collector",
+                         {}});
     }
     for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
       sc_core::sc_spawn([this, u] { cell_stage(u); }, sc_core::sc_gen_unique_name("cells"));
@@ -116,18 +117,24 @@ class GridCollisionCheck : public CollisionCheckModule {
     std::vector<std::uint32_t> seen;
     std::uint32_t stamp;
     std::string cells_trace, collect_trace, collector_trace;  // built once, not per point
+    std::vector<GridPoint> spare;  // done with, kept for their lists' storage (host time only)
   };
 
   void cell_stage(int unit) {
     Stages& S = stages_[static_cast<std::size_t>(unit)];
     for (;;) {
       GridPoint g;
+      if (!S.spare.empty()) {
+        g = std::move(S.spare.back());
+        S.spare.pop_back();
+      }
       g.point = gather_input(unit)->read();
       const std::int64_t t0 = ctx_.clock.now();
       const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
       g.cells.resize(g.point.links.size());
       std::int64_t cells = 0;
       for (std::size_t l = 0; l < g.point.links.size(); ++l) {
+        g.cells[l].clear();
         grid.cells_of(g.point.links[l].aabb(), g.cells[l]);
         cells += static_cast<std::int64_t>(g.cells[l].size());
       }
@@ -147,6 +154,7 @@ class GridCollisionCheck : public CollisionCheckModule {
       const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
       TaskContext& t = task();
       g.ids.resize(g.cells.size());
+      for (auto& ids : g.ids) ids.clear();
       S.chains.clear();
       for (std::size_t l = 0; l < g.cells.size(); ++l) {
         for (const CellKey& c : g.cells[l]) {
@@ -172,7 +180,7 @@ class GridCollisionCheck : public CollisionCheckModule {
       GridPoint g = S.to_collector->read();
       const std::int64_t t0 = ctx_.clock.now();
       Point& p = g.point;
-      p.candidates.assign(p.links.size(), {});
+      reset_candidates(p);
       std::int64_t collected = 0;
       for (std::size_t l = 0; l < g.ids.size(); ++l) {
         ++S.stamp;
@@ -188,6 +196,7 @@ class GridCollisionCheck : public CollisionCheckModule {
       ctx_.trace.record("collision_check", S.collector_trace, "obstacle collector", t0,
                         ctx_.clock.now());
       gather_output(unit)->write(std::move(p));
+      S.spare.push_back(std::move(g));  // its cell and ID lists serve a later point
     }
   }
 
