@@ -4,6 +4,8 @@ find_package(fcl REQUIRED)
 file(GLOB MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp)
 add_executable(model_tests ${MODEL_TESTS})
 target_link_libraries(model_tests PRIVATE scalempa_models fcl GTest::gtest_main)
+# ompl_db_test opens the databases `--ompl-db` writes with SQLite's C library (top/CMakeLists.txt).
+target_link_libraries(model_tests PRIVATE PkgConfig::SQLITE3)
 target_compile_definitions(model_tests PRIVATE
   SCALEMPA_BINARY="$<TARGET_FILE:scalempa>" SCALEMPA_CONFIGS="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(model_tests scalempa)

@@ -1,5 +1,5 @@
 // scalempa plan CONFIG [--tasks FILE] --planner NAME --report FILE [--nn-check] [--csv FILE]
-//                      [--no-wall-time] [--set key.path=value ...]
+//                      [--ompl-db FILE] [--no-wall-time] [--set key.path=value ...]
 #include <iostream>
 
 #include "models/planning/planner.h"
@@ -10,12 +10,13 @@
 #include "top/cli/checked_run.h"
 #include "top/cli/commands.h"
 #include "top/cli/progress.h"
+#include "top/report/ompl_db.h"
 #include "top/report/plan_report.h"
 
 namespace scalempa {
 
 int cmd_plan(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--tasks", "--planner", "--report", "--csv"},
+  const Args args(argc, argv, 2, {"--tasks", "--planner", "--report", "--csv", "--ompl-db"},
                   {"--nn-check", "--no-wall-time"});
   if (args.positional().size() != 1) throw InputError("plan: expects one config file");
   Overrides overrides;
@@ -29,6 +30,8 @@ int cmd_plan(int argc, char** argv) {
   OutputFiles outputs;
   outputs.reserve(report_path);
   if (args.has("--csv")) outputs.reserve(args.get("--csv"));
+  const std::string ompl_db = args.get("--ompl-db");
+  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
   PlanOptions options;
   options.nn_check = args.has("--nn-check");
   options.record_batches = args.has("--csv");
@@ -44,8 +47,11 @@ int cmd_plan(int argc, char** argv) {
   const auto report = plan_report("plan", planner_name, config, workload, results, report_options);
   if (args.has("--csv")) outputs.write(args.get("--csv"), batch_csv(results));
   outputs.write(report_path, json_text(report, 1));
+  if (args.has("--ompl-db"))
+    write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report), ompl_db);
   outputs.commit();
   std::cout << plan_summary_text(report) << "  report: " << report_path << "\n";
+  if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";
   return 0;
 }
 

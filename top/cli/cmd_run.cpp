@@ -1,5 +1,6 @@
 // scalempa run CONFIG [--tasks FILE] --report FILE [--vcd FILE] [--trace FILE]
-//                     [--trace-window TASK:FIRST-LAST] [--no-wall-time] [--set key.path=value ...]
+//                     [--trace-window TASK:FIRST-LAST] [--ompl-db FILE] [--no-wall-time]
+//                     [--set key.path=value ...]
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -11,6 +12,7 @@
 #include "top/cli/checked_run.h"
 #include "top/cli/commands.h"
 #include "top/cli/progress.h"
+#include "top/report/ompl_db.h"
 #include "top/report/run_report.h"
 #include "top/sim/accelerator.h"
 
@@ -45,7 +47,8 @@ TraceWindow parse_window(const std::string& text) {
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--tasks", "--report", "--vcd", "--trace", "--trace-window"},
+  const Args args(argc, argv, 2,
+                  {"--tasks", "--report", "--vcd", "--trace", "--trace-window", "--ompl-db"},
                   {"--no-wall-time"});
   if (args.positional().size() != 1) throw InputError("run: expects one config file");
   Overrides overrides;
@@ -59,6 +62,8 @@ int cmd_run(int argc, char** argv) {
   OutputFiles outputs;
   outputs.reserve(report_path);
   if (args.has("--trace")) outputs.reserve(args.get("--trace"));
+  const std::string ompl_db = args.get("--ompl-db");
+  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
   SimOptions options;
   // SystemC writes the VCD itself, into the reserved temporary (it appends ".vcd" to the name).
   if (args.has("--vcd")) options.vcd_path = outputs.reserve(args.get("--vcd"), ".vcd");
@@ -77,8 +82,11 @@ int cmd_run(int argc, char** argv) {
   if (args.has("--trace"))
     outputs.write(args.get("--trace"), json_text(trace.to_json(config.architecture.clock_mhz)));
   outputs.write(report_path, json_text(report, 1));
+  if (args.has("--ompl-db"))
+    write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report), ompl_db);
   outputs.commit();
   std::cout << run_summary_text(report) << "  report: " << report_path << "\n";
+  if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";
   return 0;
 }
 
