@@ -23,7 +23,8 @@ const std::map<std::string, Command>& commands() {
       {"gen-tasks",
        {scalempa::cmd_gen_tasks,
         "gen-tasks --robot NAME [--workspace SIDE] --obstacles M --tasks N --seed S --out FILE "
-        "[--axis-aligned] [--max-tries K]"}},
+        "[--axis-aligned] [--max-tries K] [--certify [--certify-iterations I] [--certify-time S] "
+        "[--max-draws D]]"}},
       {"check-config",
        {scalempa::cmd_check_config, "check-config CONFIG [--set key.path=value ...] [--keys]"}},
       {"netlist",
@@ -31,11 +32,12 @@ const std::map<std::string, Command>& commands() {
       {"run",
        {scalempa::cmd_run,
         "run CONFIG [--tasks FILE] --report FILE [--vcd FILE] [--trace FILE] "
-        "[--trace-window TASK[:FIRST-LAST]] [--no-wall-time] [--set key.path=value ...]"}},
+        "[--trace-window TASK[:FIRST-LAST]] [--ompl-db FILE] [--no-wall-time] "
+        "[--set key.path=value ...]"}},
       {"plan",
        {scalempa::cmd_plan,
         "plan CONFIG [--tasks FILE] --planner tree|tree-brute|grid|ompl --report FILE [--nn-check] "
-        "[--csv FILE] [--no-wall-time] [--set key.path=value ...]"}},
+        "[--csv FILE] [--ompl-db FILE] [--no-wall-time] [--set key.path=value ...]"}},
       {"bench-sim",
        {scalempa::cmd_bench_sim,
         "bench-sim [--tasks N] [-j N] [--parallelism 1,2,4,8] [--out FILE.md] [--json FILE]"}},
@@ -47,6 +49,10 @@ const std::map<std::string, Command>& commands() {
        {scalempa::cmd_bench_planners,
         "bench-planners [--tasks N] [--seed S] [--planners tree,grid,ompl] "
         "[--settings all|drone|arms|ROBOT] [--out FILE.md] [--json FILE]"}},
+      {"sweep",
+       {scalempa::cmd_sweep,
+        "sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel] | sweep collect "
+        "DIR"}},
   };
   return table;
 }

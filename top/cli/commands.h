@@ -11,5 +11,6 @@ int cmd_run(int argc, char** argv);
 int cmd_bench_planners(int argc, char** argv);
 int cmd_bench_sim(int argc, char** argv);
 int cmd_bench_resources(int argc, char** argv);
+int cmd_sweep(int argc, char** argv);
 
 }  // namespace scalempa

@@ -1,0 +1,113 @@
+// scalempa sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel]
+// scalempa sweep collect DIR
+// scalempa sweep point DIR/points/KEY
+//
+// A parameter sweep over a run config (top/sweep/): the points of a sweep file, each run as its
+// own child process, their reports merged into DIR/results.csv and DIR/results.md. Exit status
+// 0 if every point is ok, 1 if any failed (or, for collect, is not complete), 2 for bad input,
+// 128 + the signal if interrupted.
+#include <csignal>
+#include <cstring>
+#include <iostream>
+
+#include "models/util/input_error.h"
+#include "top/cli/args.h"
+#include "top/cli/commands.h"
+#include "top/sweep/sweep_emit.h"
+#include "top/sweep/sweep_point.h"
+#include "top/sweep/sweep_results.h"
+#include "top/sweep/sweep_runner.h"
+#include "top/sweep/sweep_spec.h"
+
+namespace scalempa {
+namespace {
+
+std::string totals_text(const SweepTotals& t) {
+  std::string s = std::to_string(t.points) + " points: " + std::to_string(t.ok) + " ok, " +
+                  std::to_string(t.failed) + " failed";
+  if (t.pending > 0) s += ", " + std::to_string(t.pending) + " not run";
+  return s;
+}
+
+int cmd_collect(int argc, char** argv) {
+  const Args args(argc, argv, 3, {}, {});
+  if (args.positional().size() != 1 || !args.sets().empty())
+    throw InputError("sweep collect: expects one sweep folder");
+  const std::string dir = args.positional()[0];
+  const SweepTotals t = collect(dir);
+  std::cout << "sweep collect: " << totals_text(t) << "\n  results: " << dir << "/results.csv, "
+            << dir << "/results.md\n";
+  if (t.failed > 0 || t.pending > 0) {
+    std::cerr << "scalempa: sweep collect: " << t.failed << " failed and " << t.pending
+              << " incomplete of " << t.points << " points\n";
+    return 1;
+  }
+  return 0;
+}
+
+int cmd_point(int argc, char** argv) {
+  const Args args(argc, argv, 3, {}, {});
+  if (args.positional().size() != 1 || !args.sets().empty())
+    throw InputError("sweep point: expects one point folder (DIR/points/KEY)");
+  const std::string dir = args.positional()[0];
+  const int status = run_point(dir);
+  if (status == 1) {
+    // For the logs of a scheduler; the local driver discards it (the row has error.txt).
+    std::cerr << "scalempa: sweep point " << dir << ": failed; see " << dir << "/error.txt\n";
+  }
+  return status;
+}
+
+}  // namespace
+
+int cmd_sweep(int argc, char** argv) {
+  if (argc >= 3 && std::string(argv[2]) == "collect") return cmd_collect(argc, argv);
+  if (argc >= 3 && std::string(argv[2]) == "point") return cmd_point(argc, argv);
+  const Args args(argc, argv, 2, {"-j", "--out", "--emit"}, {"--resume"});
+  if (args.positional().size() != 1) throw InputError("sweep: expects one sweep file");
+  if (!args.sets().empty())
+    throw InputError("sweep: --set: give fixed values under set: in the sweep file");
+  const long long jobs = args.integer("-j", 1);
+  if (jobs < 1 || jobs > 256) throw InputError("-j " + args.get("-j") + ": must be 1 to 256");
+  const std::string out = args.get("--out", "sweep-out");
+  const SweepSpec spec = parse_sweep_file(args.positional()[0]);
+
+  if (args.has("--emit")) {
+    const EmitOutcome e = emit_sweep(spec, out, args.get("--emit"), args.has("--resume"));
+    if (e.points == 0) {
+      std::cout << "sweep: every point in " << e.dir << " is complete; nothing to run\n";
+      return 0;
+    }
+    std::cout << "sweep: wrote " << e.script << " for " << e.points << " points";
+    if (e.complete > 0) std::cout << " (" << e.complete << " already complete)";
+    std::cout << "\n";
+    if (args.get("--emit") == "slurm") {
+      std::cout << "  submit: sbatch " << e.script << "\n";
+    } else {
+      std::cout << "  run: parallel < " << e.script << "\n";
+    }
+    std::cout << "  then: scalempa sweep collect " << e.dir << "\n";
+    return 0;
+  }
+
+  SweepOptions options;
+  options.jobs = static_cast<int>(jobs);
+  options.resume = args.has("--resume");
+  const SweepOutcome o = run_sweep(spec, out, options);
+  std::cout << "sweep: " << totals_text(o.totals) << " (" << o.ran << " run now, " << o.seconds
+            << " s)\n  results: " << o.dir << "/results.csv, " << o.dir << "/results.md\n";
+  if (o.signal != 0) {
+    std::cerr << "scalempa: sweep: interrupted (" << strsignal(o.signal) << "): " << o.totals.ok
+              << " of " << o.totals.points << " points complete; rerun with --resume to go on\n";
+    return 128 + o.signal;
+  }
+  if (o.totals.failed > 0) {
+    std::cerr << "scalempa: sweep: " << o.totals.failed << " of " << o.totals.points
+              << " points failed (their error is in the error column of " << o.dir
+              << "/results.csv)\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace scalempa
