@@ -30,12 +30,6 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-// OMPL seeds are 32-bit and must not be 0.
-std::uint32_t seed32(std::uint64_t s) {
-  const auto v = static_cast<std::uint32_t>(s ^ (s >> 32));
-  return v == 0 ? 1 : v;
-}
-
 Config to_config(const ob::State* s, int dof) {
   const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
   Config q(dof);
@@ -53,12 +47,21 @@ double segment_fraction(double resolution, double extent) {
   return f;
 }
 
-// OMPL's default sampler for a box (uniform), seeded from the task.
+// OMPL's default sampler for a box (uniform), seeded from the task; counts its uniform draws
+// into *samples if given (RRTConnect's iterations: it draws one per iteration).
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
-  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) {
+  SeededSampler(const ob::StateSpace* space, std::uint32_t seed, std::int64_t* samples)
+      : RealVectorStateSampler(space), samples_(samples) {
     rng_.setLocalSeed(seed);
   }
+  void sampleUniform(ob::State* state) override {
+    if (samples_ != nullptr) ++*samples_;
+    RealVectorStateSampler::sampleUniform(state);
+  }
+
+ private:
+  std::int64_t* samples_;
 };
 
 // A node reaches the goal if it lies within the tolerance and the straight motion from it to the
@@ -201,31 +204,13 @@ PlanResult OmplPlanner::plan(const Task& task, const PlanOptions& /*options*/) {
   // GNAT's pivots, and with them stats.distance_evals, vary from run to run (checked by hand).
   const std::uint64_t seed =
       derive_seed(static_cast<std::uint64_t>(config_.seed), static_cast<std::uint64_t>(task.id));
-  ompl::RNG::setSeed(seed32(seed));
+  ompl::RNG::setSeed(ompl_seed(seed));
 
   const int dof = robot_.dof();
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dof));
-  ob::RealVectorBounds bounds(static_cast<unsigned int>(dof));
-  for (int i = 0; i < dof; ++i) {
-    bounds.setLow(static_cast<unsigned int>(i), robot_.lower()[i]);
-    bounds.setHigh(static_cast<unsigned int>(i), robot_.upper()[i]);
-  }
-  space->setBounds(bounds);
-  space->setLongestValidSegmentFraction(
-      segment_fraction(config_.resolution(), space->getMaximumExtent()));
-  const std::uint32_t sampler_seed = seed32(derive_seed(seed, 1));
-  space->setStateSamplerAllocator([sampler_seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<SeededSampler>(s, sampler_seed);
-  });
-
   RtreeChecker checker(robot_, task.obstacles, config_.resolution(), config_.swept_margin);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([&checker, &st, dof](const ob::State* s) {
-    return checker.config_free(to_config(s, dof), st);
-  });
-  // Motions are checked by our own motion check (the same points and swept margin as ours).
-  si->setMotionValidator(std::make_shared<OurMotionValidator>(si.get(), checker, st, dof));
-  si->setup();
+  const ob::SpaceInformationPtr si = make_ompl_space_information(
+      robot_, config_.resolution(), checker, st, ompl_seed(derive_seed(seed, 1)));
+  const ob::StateSpacePtr& space = si->getStateSpace();
 
   ob::ScopedState<> start(space), goal(space);
   for (int i = 0; i < dof; ++i) {
@@ -238,7 +223,7 @@ PlanResult OmplPlanner::plan(const Task& task, const PlanOptions& /*options*/) {
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
   pdef->setOptimizationObjective(objective);
 
-  auto planner = std::make_shared<CountingRrtStar>(si, seed32(derive_seed(seed, 2)), st);
+  auto planner = std::make_shared<CountingRrtStar>(si, ompl_seed(derive_seed(seed, 2)), st);
   planner->setRange(config_.stride);
   planner->setGoalBias(config_.goal_bias);
   planner->setProblemDefinition(pdef);
@@ -295,6 +280,39 @@ PlanResult OmplPlanner::plan(const Task& task, const PlanOptions& /*options*/) {
 }
 
 }  // namespace
+
+std::uint32_t ompl_seed(std::uint64_t s) {
+  // OMPL seeds are 32-bit and must not be 0.
+  const auto v = static_cast<std::uint32_t>(s ^ (s >> 32));
+  return v == 0 ? 1 : v;
+}
+
+std::shared_ptr<ob::SpaceInformation> make_ompl_space_information(
+    const Robot& robot, double resolution, CollisionChecker& checker, PlanStats& stats,
+    std::uint32_t sampler_seed, std::int64_t* samples) {
+  const int dof = robot.dof();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dof));
+  ob::RealVectorBounds bounds(static_cast<unsigned int>(dof));
+  for (int i = 0; i < dof; ++i) {
+    bounds.setLow(static_cast<unsigned int>(i), robot.lower()[i]);
+    bounds.setHigh(static_cast<unsigned int>(i), robot.upper()[i]);
+  }
+  space->setBounds(bounds);
+  space->setLongestValidSegmentFraction(segment_fraction(resolution, space->getMaximumExtent()));
+  space->setStateSamplerAllocator(
+      [sampler_seed, samples](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+        return std::make_shared<SeededSampler>(s, sampler_seed, samples);
+      });
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&checker, &stats, dof](const ob::State* s) {
+    return checker.config_free(to_config(s, dof), stats);
+  });
+  // Motions are checked by our own motion check (the same points and swept margin as ours).
+  si->setMotionValidator(std::make_shared<OurMotionValidator>(si.get(), checker, stats, dof));
+  si->setup();
+  return si;
+}
 
 std::unique_ptr<Planner> make_ompl_planner(const PlannerConfig& config, const Robot& robot) {
   return std::make_unique<OmplPlanner>(config, robot);

@@ -67,61 +67,71 @@ Mat3 random_rotation(Rng& rng) {
 }
 
 TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& o) {
+  TaskSet set;
+  set.robot = robot.name();
+  set.setting = generator_setting(robot, o);
+  for (int t = 0; t < o.tasks; ++t) set.tasks.push_back(generate_task(robot, o, t));
+  return set;
+}
+
+TaskSetting generator_setting(const Robot& robot, const GeneratorOptions& o) {
+  TaskSetting s;
+  s.workspace = robot.is_drone() ? robot.workspace_side() : 0.0;
+  s.obstacles = o.obstacles;
+  s.tasks = o.tasks;
+  s.seed = o.seed;
+  s.axis_aligned = o.axis_aligned;
+  return s;
+}
+
+Task generate_task(const Robot& robot, const GeneratorOptions& o, int t) {
   const EnvironmentSpec& env = robot.spec().environment;
   Obb keep_out;
   keep_out.center = vec3(env.keep_out.center);
   keep_out.half_extents = vec3(env.keep_out.half_extents);
   const bool has_keep_out = (keep_out.half_extents.array() > 0).all();
-
-  TaskSet set;
-  set.robot = robot.name();
-  set.setting = {robot.is_drone() ? robot.workspace_side() : 0.0, o.obstacles, o.tasks, o.seed,
-                 o.axis_aligned};
-  for (int t = 0; t < o.tasks; ++t) {
-    Rng rng(derive_seed(o.seed, static_cast<std::uint64_t>(t)));
-    Task task;
-    task.id = t;
-    for (int j = 0; j < o.obstacles; ++j) {
-      const Vec3 size = obstacle_size(env, j, rng);
-      int tries = 0;
-      for (;; ++tries) {
-        if (tries >= o.max_tries) {
-          throw KeyError("workload.obstacles",
-                         "task " + std::to_string(t) + ": no place for obstacle " +
-                             std::to_string(j) + " clear of the keep-out box in " +
-                             std::to_string(o.max_tries) + " tries (" + describe(robot, o) + ")");
-        }
-        Obb box;
-        if (!obstacle_center(robot, rng, o.max_tries, &box.center)) {
-          throw KeyError("robot.environment.min_z",
-                         "task " + std::to_string(t) + ": no centre for obstacle " +
-                             std::to_string(j) + " within reach above min_z " +
-                             std::to_string(env.min_z) + " in " + std::to_string(o.max_tries) +
-                             " tries (" + describe(robot, o) + ")");
-        }
-        box.half_extents = 0.5 * size;
-        box.rotation = o.axis_aligned ? Mat3::Identity() : random_rotation(rng);
-        if (has_keep_out && obb_overlap(box, keep_out)) continue;
-        task.obstacles.push_back(box);
-        break;
+  Rng rng(derive_seed(o.seed, static_cast<std::uint64_t>(t)));
+  Task task;
+  task.id = t;
+  for (int j = 0; j < o.obstacles; ++j) {
+    const Vec3 size = obstacle_size(env, j, rng);
+    int tries = 0;
+    for (;; ++tries) {
+      if (tries >= o.max_tries) {
+        throw KeyError("workload.obstacles",
+                       "task " + std::to_string(t) + ": no place for obstacle " +
+                           std::to_string(j) + " clear of the keep-out box in " +
+                           std::to_string(o.max_tries) + " tries (" + describe(robot, o) + ")");
       }
+      Obb box;
+      if (!obstacle_center(robot, rng, o.max_tries, &box.center)) {
+        throw KeyError("robot.environment.min_z",
+                       "task " + std::to_string(t) + ": no centre for obstacle " +
+                           std::to_string(j) + " within reach above min_z " +
+                           std::to_string(env.min_z) + " in " + std::to_string(o.max_tries) +
+                           " tries (" + describe(robot, o) + ")");
+      }
+      box.half_extents = 0.5 * size;
+      box.rotation = o.axis_aligned ? Mat3::Identity() : random_rotation(rng);
+      if (has_keep_out && obb_overlap(box, keep_out)) continue;
+      task.obstacles.push_back(box);
+      break;
     }
-    for (Config* q : {&task.start, &task.goal}) {
-      int tries = 0;
-      do {
-        if (tries++ >= o.max_tries) {
-          throw KeyError("workload.obstacles",
-                         "task " + std::to_string(t) + ": no collision-free " +
-                             (q == &task.start ? "start" : "goal") + " found in " +
-                             std::to_string(o.max_tries) +
-                             " tries; the setting is too cluttered (" + describe(robot, o) + ")");
-        }
-        *q = random_config(robot, rng);
-      } while (config_in_collision(robot, *q, task.obstacles, env.clearance));
-    }
-    set.tasks.push_back(std::move(task));
   }
-  return set;
+  for (Config* q : {&task.start, &task.goal}) {
+    int tries = 0;
+    do {
+      if (tries++ >= o.max_tries) {
+        throw KeyError("workload.obstacles", "task " + std::to_string(t) + ": no collision-free " +
+                                                 (q == &task.start ? "start" : "goal") +
+                                                 " found in " + std::to_string(o.max_tries) +
+                                                 " tries; the setting is too cluttered (" +
+                                                 describe(robot, o) + ")");
+      }
+      *q = random_config(robot, rng);
+    } while (config_in_collision(robot, *q, task.obstacles, env.clearance));
+  }
+  return task;
 }
 
 }  // namespace scalempa

@@ -25,6 +25,13 @@ struct GeneratorOptions {
 // keep-out box, cannot be found within max_tries draws.
 TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& options);
 
+// Draw t alone (task t of generate_tasks, id t): what `gen-tasks --certify` draws from until
+// enough are certified. Throws as generate_tasks.
+Task generate_task(const Robot& robot, const GeneratorOptions& options, int t);
+
+// The setting block generate_tasks records.
+TaskSetting generator_setting(const Robot& robot, const GeneratorOptions& options);
+
 // A uniformly random rotation (Shoemake's method on the unit quaternion).
 Mat3 random_rotation(class Rng& rng);
 

@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <limits>
 
+#include "models/planning/ompl_certifier.h"
 #include "models/robot/robot.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
 #include "models/util/json_text.h"
+#include "models/util/number_text.h"
 
 namespace scalempa {
 namespace {
@@ -129,6 +131,81 @@ Config read_config(const Reader& r, const Json& v, const std::string& path) {
   return c;
 }
 
+// The most states a certificate's path may have.
+constexpr std::size_t kMaxCertificateStates = 10000;
+// The most check points all of a certificate's motions may need (bounded work on load).
+constexpr double kMaxCertificateCheckPoints = 1 << 18;
+
+Certificate read_certificate(const Reader& r, const Json& c, const std::string& path) {
+  if (!c.is_object()) r.fail(path, "expected an object");
+  for (auto it = c.begin(); it != c.end(); ++it) {
+    const std::string& key = it.key();
+    if (key != "planner" && key != "resolution" && key != "path" && key != "length")
+      r.fail(path + "." + one_line(key),
+             "unknown key (expected planner, resolution, path, length)");
+  }
+  Certificate out;
+  const Json& planner = r.field(c, path, "planner");
+  if (!planner.is_string() || planner.get<std::string>() != "RRTConnect")
+    r.fail(path + ".planner", "expected \"RRTConnect\"");
+  out.resolution = r.number(r.field(c, path, "resolution"), path + ".resolution");
+  if (!(out.resolution > 0 && out.resolution <= 1e6))
+    r.fail(path + ".resolution", "must be > 0 and at most 1e6 (as planner.collision_resolution)");
+  const Json& states = r.field(c, path, "path");
+  if (!states.is_array() || states.size() < 2)
+    r.fail(path + ".path", "expected a list of at least 2 states");
+  if (states.size() > kMaxCertificateStates)
+    r.fail(path + ".path", "more than " + std::to_string(kMaxCertificateStates) + " states");
+  for (std::size_t k = 0; k < states.size(); ++k)
+    out.path.push_back(read_config(r, states[k], path + ".path." + std::to_string(k)));
+  out.length = r.number(r.field(c, path, "length"), path + ".length");
+  if (out.length < 0) r.fail(path + ".length", "must be >= 0");
+  return out;
+}
+
+// Why task `t`'s certificate does not hold for `robot`, or "" if it does. `key` is where it is.
+std::string certificate_problem(const Task& t, const Robot& robot, std::string* key) {
+  const Certificate& c = *t.certificate;
+  for (std::size_t k = 0; k < c.path.size(); ++k) {
+    *key = "path." + std::to_string(k);
+    const Config& q = c.path[k];
+    if (q.size() != robot.dof()) {
+      return "has " + std::to_string(q.size()) + " values, robot " + robot.name() + " has " +
+             std::to_string(robot.dof()) + " degrees of freedom";
+    }
+    if (!robot.within_limits(q)) return "is outside the joint limits";
+  }
+  if (c.path.front() != t.start) {
+    *key = "path.0";
+    return "is not the task's start";
+  }
+  if (c.path.back() != t.goal) {
+    *key = "path." + std::to_string(c.path.size() - 1);
+    return "is not the task's goal";
+  }
+  double length = 0, points = 0;
+  for (std::size_t k = 1; k < c.path.size(); ++k) {
+    const double d = (c.path[k] - c.path[k - 1]).norm();
+    length += d;
+    points += std::ceil(d / c.resolution) + 1;
+  }
+  if (points > kMaxCertificateCheckPoints) {
+    *key = "resolution";
+    return "the path needs more than 2^18 check points at this resolution";
+  }
+  if (!(std::abs(c.length - length) <= 1e-9 * std::max(1.0, length))) {
+    *key = "length";
+    return "is " + number_text(c.length) + ", the path's length is " + number_text(length);
+  }
+  const int bad = first_colliding_segment(robot, t.obstacles, c.path, c.resolution);
+  if (bad >= 0) {
+    *key = "path";  // (state 0 is the start, already found free)
+    return "the motion from state " + std::to_string(bad) + " to state " + std::to_string(bad + 1) +
+           " is in collision (at resolution " + number_text(c.resolution) + ", swept margin)";
+  }
+  return "";
+}
+
 }  // namespace
 
 nlohmann::ordered_json to_json(const TaskSet& set) {
@@ -141,6 +218,11 @@ nlohmann::ordered_json to_json(const TaskSet& set) {
                      {"tasks", set.setting.tasks},
                      {"seed", set.setting.seed},
                      {"axis_aligned", set.setting.axis_aligned}};
+  if (set.setting.certify) {
+    root["setting"]["certify"] = true;
+    root["setting"]["certify_iterations"] = set.setting.certify_iterations;
+    root["setting"]["certify_time"] = set.setting.certify_time;
+  }
   Json tasks = Json::array();
   for (const Task& t : set.tasks) {
     Json obstacles = Json::array();
@@ -151,10 +233,19 @@ nlohmann::ordered_json to_json(const TaskSet& set) {
                            {"half_extents", vec_json(o.half_extents)},
                            {"rotation", rot}});
     }
-    tasks.push_back({{"id", t.id},
-                     {"obstacles", obstacles},
-                     {"start", vec_json(t.start)},
-                     {"goal", vec_json(t.goal)}});
+    Json task = {{"id", t.id},
+                 {"obstacles", obstacles},
+                 {"start", vec_json(t.start)},
+                 {"goal", vec_json(t.goal)}};
+    if (t.certificate) {
+      Json states = Json::array();
+      for (const Config& q : t.certificate->path) states.push_back(vec_json(q));
+      task["certificate"] = {{"planner", t.certificate->planner},
+                             {"resolution", t.certificate->resolution},
+                             {"path", states},
+                             {"length", t.certificate->length}};
+    }
+    tasks.push_back(task);
   }
   root["tasks"] = tasks;
   return root;
@@ -213,6 +304,19 @@ TaskSet load_task_set(const std::string& path) {
     if (!s["axis_aligned"].is_boolean()) r.fail("setting.axis_aligned", "expected true or false");
     set.setting.axis_aligned = s["axis_aligned"].get<bool>();
   }
+  if (s.contains("certify")) {
+    if (!s["certify"].is_boolean()) r.fail("setting.certify", "expected true or false");
+    set.setting.certify = s["certify"].get<bool>();
+  }
+  if (s.contains("certify_iterations")) {
+    set.setting.certify_iterations = static_cast<std::int64_t>(
+        r.whole(s["certify_iterations"], "setting.certify_iterations", 1e9));
+  }
+  if (s.contains("certify_time")) {
+    set.setting.certify_time = r.number(s["certify_time"], "setting.certify_time");
+    if (set.setting.certify_time < 0 || set.setting.certify_time > 86400)
+      r.fail("setting.certify_time", "expected 0 to 86400 seconds");
+  }
   const Json& tasks = r.field(root, "", "tasks");
   if (!tasks.is_array() || tasks.empty()) r.fail("tasks", "expected a non-empty list of tasks");
   if (tasks.size() > 100000) r.fail("tasks", "more than 100000 tasks (as workload.tasks)");
@@ -230,6 +334,11 @@ TaskSet load_task_set(const std::string& path) {
     }
     t.start = read_config(r, r.field(tj, tp, "start"), tp + ".start");
     t.goal = read_config(r, r.field(tj, tp, "goal"), tp + ".goal");
+    if (tj.contains("certificate")) {
+      t.certificate = read_certificate(r, tj["certificate"], tp + ".certificate");
+    } else if (set.setting.certify) {
+      r.fail(tp + ".certificate", "missing (setting.certify is true: every task has one)");
+    }
     set.tasks.push_back(std::move(t));
   }
   return set;
@@ -252,6 +361,14 @@ void validate_tasks(const TaskSet& set, const Robot& robot, const std::string& p
       }
       if (!robot.within_limits(*q)) throw InputError(where + "is outside the joint limits");
       if (config_in_collision(robot, *q, t.obstacles)) throw InputError(where + "is in collision");
+    }
+    if (t.certificate) {
+      std::string key;
+      const std::string problem = certificate_problem(t, robot, &key);
+      if (!problem.empty()) {
+        throw InputError(path + ": tasks." + std::to_string(i) + ".certificate." + key + ": " +
+                         problem + " (task id " + std::to_string(t.id) + ")");
+      }
     }
   }
 }

@@ -9,7 +9,15 @@
 //                                   "rotation": [[r00,r01,r02],[r10,r11,r12],[r20,r21,r22]] } ],
 //                  "start": [q...], "goal": [q...] } ] }
 // `rotation` is row-major: its columns are the box's axes in world coordinates.
+//
+// A certified set (`gen-tasks --certify`) also has, in "setting", "certify": true,
+// "certify_iterations": I and "certify_time": S (the RRTConnect budget per draw), and in every
+// task a "certificate": { "planner": "RRTConnect", "resolution": r, "path": [[q...], ...],
+// "length": L }: a collision-free path from start to goal (models/planning/ompl_certifier.h),
+// its motions free at check spacing r with the swept margin, L its length (the sum of its
+// segments' Euclidean lengths). Without --certify none of these keys is written.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +29,19 @@ namespace scalempa {
 
 class Robot;
 
+// A known path of a task: the proof that it can be solved.
+struct Certificate {
+  std::string planner = "RRTConnect";
+  double resolution = 0;     // the motion check spacing the path is free at
+  std::vector<Config> path;  // path.front() is the start, path.back() the goal
+  double length = 0;
+};
+
 struct Task {
   int id = 0;
   std::vector<Obb> obstacles;
   Config start, goal;
+  std::optional<Certificate> certificate;
 };
 
 // The setting a task set came from.
@@ -34,6 +51,10 @@ struct TaskSetting {
   int tasks = 0;
   std::uint64_t seed = 0;
   bool axis_aligned = false;
+  // gen-tasks --certify: every task has a certificate, found by RRTConnect within these.
+  bool certify = false;
+  std::int64_t certify_iterations = 0;
+  double certify_time = 0;  // seconds
 };
 
 struct TaskSet {
@@ -51,8 +72,10 @@ void save_task_set(const TaskSet& set, const std::string& path);
 // naming the file and the key ("tasks.3.obstacles.2.rotation").
 TaskSet load_task_set(const std::string& path);
 
-// Checks every task against the robot: dimensions, joint limits, start and goal collision-free.
-// Throws InputError naming `path` and the task.
+// Checks every task against the robot: dimensions, joint limits, start and goal collision-free,
+// and a certificate's path: its states within the limits, from the start to the goal, its length,
+// and every motion collision-free with our checker at the certificate's resolution (so a tampered
+// certificate is caught). Throws InputError naming `path` and the task.
 void validate_tasks(const TaskSet& set, const Robot& robot, const std::string& path);
 
 }  // namespace scalempa

@@ -1,5 +1,6 @@
 // The fuzz cases' starting points, made once before any fork: each shipped config (its text,
-// its resolved form and its key paths), a generated task set and the robot to validate it.
+// its resolved form and its key paths), a generated task set (certified, as gen-tasks --certify
+// writes it) and the robot to validate it.
 #include <memory>
 #include <string>
 #include <vector>
@@ -7,7 +8,9 @@
 #include "cli_harness.h"
 #include "fuzz_harness.h"
 #include "models/config/run_config.h"
+#include "models/planning/ompl_certifier.h"
 #include "models/robot/robot.h"
+#include "models/util/rng.h"
 #include "models/workload/task_generator.h"
 #include "models/workload/task_set.h"
 
@@ -52,7 +55,20 @@ const std::vector<RobotInputs>& inputs() {
       o.obstacles = 3;
       o.tasks = 2;
       o.seed = 11;
-      r.tasks = to_json(generate_tasks(*r.robot, o));
+      TaskSet set = generate_tasks(*r.robot, o);
+      // Certified as gen-tasks --certify makes them, so that mutations reach the certificates.
+      CertifyOptions co;
+      co.resolution = c.planner.resolution();
+      bool all = true;
+      for (Task& t : set.tasks) {
+        co.seed = derive_seed(o.seed, static_cast<std::uint64_t>(t.id));
+        t.certificate = certify(*r.robot, t, co);
+        all &= t.certificate.has_value();
+      }
+      set.setting.certify = all;
+      set.setting.certify_iterations = co.max_iterations;
+      set.setting.certify_time = co.time_limit_s;
+      r.tasks = to_json(set);
       v.push_back(std::move(r));
     }
     return v;

@@ -95,6 +95,12 @@ CommandCase make_command_case(int i, const std::vector<std::vector<std::string>>
     if (rng.chance(0.3))
       c.args.insert(c.args.end(), {"--max-tries", rng.chance(0.5) ? "5" : rng.pick(nums)});
     if (rng.chance(0.3)) c.args.push_back("--axis-aligned");
+    if (rng.chance(0.2)) {  // certified, with a small budget so that the command stays quick
+      c.args.insert(c.args.end(), {"--certify", "--certify-iterations",
+                                   rng.chance(0.8) ? "200" : rng.pick(nums)});
+      if (rng.chance(0.3))
+        c.args.insert(c.args.end(), {"--certify-time", rng.chance(0.5) ? "2" : rng.pick(nums)});
+    }
     const int o = static_cast<int>(rng.below(10));
     const std::string target = o == 0 ? out("nodir/t.json") : o == 1 ? dir.string() : out("t.json");
     c.args.insert(c.args.end(), {"--out", target});
