@@ -1,19 +1,24 @@
 // scalempa sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel]
-// scalempa sweep collect DIR
+//                [--ompl-db FILE]
+// scalempa sweep collect DIR [--ompl-db FILE]
 // scalempa sweep point DIR/points/KEY
 //
 // A parameter sweep over a run config (top/sweep/): the points of a sweep file, each run as its
-// own child process, their reports merged into DIR/results.csv and DIR/results.md. Exit status
-// 0 if every point is ok, 1 if any failed (or, for collect, is not complete), 2 for bad input,
-// 128 + the signal if interrupted.
+// own child process, their reports merged into DIR/results.csv and DIR/results.md. --ompl-db
+// also writes every complete point's report as one experiment of an OMPL benchmark database
+// (top/sweep/sweep_ompl_db.h), reserved before any point runs and written whole at the end (not
+// after an interrupt). Exit status 0 if every point is ok, 1 if any failed (or, for collect, is
+// not complete), 2 for bad input, 128 + the signal if interrupted.
 #include <csignal>
 #include <cstring>
 #include <iostream>
 
 #include "models/util/input_error.h"
+#include "models/util/output_files.h"
 #include "top/cli/args.h"
 #include "top/cli/commands.h"
 #include "top/sweep/sweep_emit.h"
+#include "top/sweep/sweep_ompl_db.h"
 #include "top/sweep/sweep_point.h"
 #include "top/sweep/sweep_results.h"
 #include "top/sweep/sweep_runner.h"
@@ -29,14 +34,27 @@ std::string totals_text(const SweepTotals& t) {
   return s;
 }
 
+// The database of the sweep folder `dir` into the reserved output `file`, and its line.
+void write_db(OutputFiles& outputs, const std::string& temporary, const std::string& dir,
+              const std::string& file) {
+  const int experiments = write_sweep_ompl_db(dir, temporary, file);
+  outputs.commit();
+  std::cout << "  OMPL benchmark database: " << file << " (" << experiments << " experiment"
+            << (experiments == 1 ? "" : "s") << ")\n";
+}
+
 int cmd_collect(int argc, char** argv) {
-  const Args args(argc, argv, 3, {}, {});
+  const Args args(argc, argv, 3, {"--ompl-db"}, {});
   if (args.positional().size() != 1 || !args.sets().empty())
     throw InputError("sweep collect: expects one sweep folder");
   const std::string dir = args.positional()[0];
+  OutputFiles outputs;
+  const std::string ompl_db = args.get("--ompl-db");
+  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
   const SweepTotals t = collect(dir);
   std::cout << "sweep collect: " << totals_text(t) << "\n  results: " << dir << "/results.csv, "
             << dir << "/results.md\n";
+  if (args.has("--ompl-db")) write_db(outputs, ompl_db_temporary, dir, ompl_db);
   if (t.failed > 0 || t.pending > 0) {
     std::cerr << "scalempa: sweep collect: " << t.failed << " failed and " << t.pending
               << " incomplete of " << t.points << " points\n";
@@ -63,7 +81,7 @@ int cmd_point(int argc, char** argv) {
 int cmd_sweep(int argc, char** argv) {
   if (argc >= 3 && std::string(argv[2]) == "collect") return cmd_collect(argc, argv);
   if (argc >= 3 && std::string(argv[2]) == "point") return cmd_point(argc, argv);
-  const Args args(argc, argv, 2, {"-j", "--out", "--emit"}, {"--resume"});
+  const Args args(argc, argv, 2, {"-j", "--out", "--emit", "--ompl-db"}, {"--resume"});
   if (args.positional().size() != 1) throw InputError("sweep: expects one sweep file");
   if (!args.sets().empty())
     throw InputError("sweep: --set: give fixed values under set: in the sweep file");
@@ -71,6 +89,12 @@ int cmd_sweep(int argc, char** argv) {
   if (jobs < 1 || jobs > 256) throw InputError("-j " + args.get("-j") + ": must be 1 to 256");
   const std::string out = args.get("--out", "sweep-out");
   const SweepSpec spec = parse_sweep_file(args.positional()[0]);
+
+  if (args.has("--emit") && args.has("--ompl-db")) {
+    throw InputError(
+        "sweep: --ompl-db: not with --emit (nothing runs here); after the run: scalempa sweep "
+        "collect DIR --ompl-db FILE");
+  }
 
   if (args.has("--emit")) {
     const EmitOutcome e = emit_sweep(spec, out, args.get("--emit"), args.has("--resume"));
@@ -90,6 +114,10 @@ int cmd_sweep(int argc, char** argv) {
     return 0;
   }
 
+  // Reserved before any point runs: a bad path is exit 2 with nothing run.
+  OutputFiles outputs;
+  const std::string ompl_db = args.get("--ompl-db");
+  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
   SweepOptions options;
   options.jobs = static_cast<int>(jobs);
   options.resume = args.has("--resume");
@@ -97,10 +125,14 @@ int cmd_sweep(int argc, char** argv) {
   std::cout << "sweep: " << totals_text(o.totals) << " (" << o.ran << " run now, " << o.seconds
             << " s)\n  results: " << o.dir << "/results.csv, " << o.dir << "/results.md\n";
   if (o.signal != 0) {
+    // Not written: an interrupted command leaves no output (its temporary goes with `outputs`).
     std::cerr << "scalempa: sweep: interrupted (" << strsignal(o.signal) << "): " << o.totals.ok
-              << " of " << o.totals.points << " points complete; rerun with --resume to go on\n";
+              << " of " << o.totals.points << " points complete"
+              << (args.has("--ompl-db") ? ", no OMPL database written" : "")
+              << "; rerun with --resume to go on\n";
     return 128 + o.signal;
   }
+  if (args.has("--ompl-db")) write_db(outputs, ompl_db_temporary, o.dir, ompl_db);
   if (o.totals.failed > 0) {
     std::cerr << "scalempa: sweep: " << o.totals.failed << " of " << o.totals.points
               << " points failed (their error is in the error column of " << o.dir

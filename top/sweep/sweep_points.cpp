@@ -13,21 +13,40 @@ namespace scalempa {
 namespace {
 namespace fs = std::filesystem;
 
+// The point's run config and task file: the sweep's, unless a `base` or `tasks` axis names them.
+struct PointFiles {
+  std::string base, tasks;
+};
+PointFiles point_files(const SweepSpec& spec, const std::vector<std::string>& values) {
+  PointFiles f{spec.base, spec.tasks};
+  for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+    if (spec.axes[a].key == kBaseAxis) f.base = values[a];
+    if (spec.axes[a].key == kTasksAxis) f.tasks = values[a];
+  }
+  return f;
+}
+
+bool is_file_axis(const SweepAxis& axis) {
+  return axis.key == kBaseAxis || axis.key == kTasksAxis;
+}
+
 std::vector<std::string> child_argv(const SweepSpec& spec, const std::vector<std::string>& values) {
-  std::vector<std::string> argv = {spec.command, fs::absolute(spec.base).string()};
+  const PointFiles files = point_files(spec, values);
+  std::vector<std::string> argv = {spec.command, fs::absolute(files.base).string()};
   if (spec.command == "plan") {
     argv.push_back("--planner");
     argv.push_back(spec.planner.empty() ? "grid" : spec.planner);
   }
-  if (!spec.tasks.empty()) {
+  if (!files.tasks.empty()) {
     argv.push_back("--tasks");
-    argv.push_back(fs::absolute(spec.tasks).string());
+    argv.push_back(fs::absolute(files.tasks).string());
   }
   for (const auto& [key, value] : spec.sets) {
     argv.push_back("--set");
     argv.push_back(key + "=" + value);
   }
   for (std::size_t a = 0; a < spec.axes.size(); ++a) {
+    if (is_file_axis(spec.axes[a])) continue;
     argv.push_back("--set");
     argv.push_back(spec.axes[a].key + "=" + values[a]);
   }
@@ -35,25 +54,28 @@ std::vector<std::string> child_argv(const SweepSpec& spec, const std::vector<std
 }
 
 // What decides the point's result, as bytes; throws if the config does not load.
-std::string resolved_identity(const SweepSpec& spec, const std::vector<std::string>& argv) {
+std::string resolved_identity(const SweepSpec& spec, const std::vector<std::string>& values,
+                              const std::vector<std::string>& argv) {
+  const PointFiles files = point_files(spec, values);
   Overrides overrides;
   for (std::size_t i = 0; i + 1 < argv.size(); ++i) {
     if (argv[i] == "--set") add_override(overrides, argv[i + 1]);
   }
-  const RunConfig config = load_checked_config(spec.base, overrides);
+  const RunConfig config = load_checked_config(files.base, overrides);
   std::string id = "command\n" + spec.command + "\nplanner\n" +
                    (spec.command == "plan" ? (spec.planner.empty() ? "grid" : spec.planner) : "") +
                    "\nconfig\n" + resolved_config_json(config).dump() + "\ntasks\n";
   // The tasks the child plans: the --tasks file, else the one the config names (else the
   // config's workload section, already part of the config).
-  const std::string& tasks = spec.tasks.empty() ? config.workload.tasks_file : spec.tasks;
+  const std::string& tasks = files.tasks.empty() ? config.workload.tasks_file : files.tasks;
   if (!tasks.empty()) id += read_file(tasks);
   return id;
 }
 
-std::string point_key(const SweepSpec& spec, const std::vector<std::string>& argv) {
+std::string point_key(const SweepSpec& spec, const std::vector<std::string>& values,
+                      const std::vector<std::string>& argv) {
   try {
-    return fnv1a64_hex(resolved_identity(spec, argv));
+    return fnv1a64_hex(resolved_identity(spec, values, argv));
   } catch (const std::exception&) {
     // The child will reject this point with its own message; key it by what it runs.
     std::string raw = "raw";
@@ -102,7 +124,7 @@ std::vector<SweepPoint> expand(const SweepSpec& spec) {
     p.index = static_cast<int>(i);
     p.values = rows[i];
     p.argv = child_argv(spec, p.values);
-    p.key = point_key(spec, p.argv);
+    p.key = point_key(spec, p.values, p.argv);
     points.push_back(std::move(p));
   }
   return points;

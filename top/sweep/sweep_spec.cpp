@@ -28,9 +28,18 @@ bool readable_file(const std::string& path) {
   return fs::is_regular_file(path, ec);
 }
 
+bool has_axis(const SweepSpec& spec, const char* key) {
+  for (const SweepAxis& axis : spec.axes)
+    if (axis.key == key) return true;
+  return false;
+}
+
 void check(const SweepSpec& spec, const Where& where) {
-  if (spec.base.empty()) fail(where, "base", "a sweep needs a base run config");
-  if (!readable_file(spec.base)) fail(where, "base", "cannot read run config '" + spec.base + "'");
+  // An axis `base` gives every point its run config: then the sweep's own is not needed.
+  if (spec.base.empty() && !has_axis(spec, kBaseAxis))
+    fail(where, "base", "a sweep needs a base run config (or an axis base)");
+  if (!spec.base.empty() && !readable_file(spec.base))
+    fail(where, "base", "cannot read run config '" + spec.base + "'");
   if (spec.command != "run" && spec.command != "plan")
     fail(where, "command", "'" + spec.command + "': expected run or plan");
   if (!spec.planner.empty()) {
@@ -53,6 +62,13 @@ void check(const SweepSpec& spec, const Where& where) {
     if (!seen.insert(axis.key).second) fail(where, key, "given twice");
     if (fixed.count(axis.key)) fail(where, key, "also fixed under set (give it in one place)");
     if (axis.values.empty()) fail(where, key, "has no values");
+    // The file axes' values are files, read here (the keys), checked as the sweep's own.
+    for (const std::string& v : axis.values) {
+      if (axis.key == kBaseAxis && !readable_file(v))
+        fail(where, key, "cannot read run config '" + v + "'");
+      if (axis.key == kTasksAxis && !readable_file(v))
+        fail(where, key, "cannot read task file '" + v + "'");
+    }
     if (spec.mode == "zip" && axis.values.size() != spec.axes.front().values.size()) {
       fail(where, key,
            "has " + std::to_string(axis.values.size()) + " values but axes." +
@@ -191,6 +207,9 @@ SweepSpec parse_sweep_file(const std::string& path) {
         } else {
           fail(where, k, "expected a list of values or a range {from, to, step}");
         }
+        // The two axes that are files rather than config keys, taken from the file's folder.
+        if (axis.key == kBaseAxis || axis.key == kTasksAxis)
+          for (std::string& v : axis.values) v = beside(folder, v);
         spec.axes.push_back(std::move(axis));
       }
     } else {

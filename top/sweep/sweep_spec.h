@@ -3,7 +3,8 @@
 // points, each point one `scalempa run` (or `plan`) of the base with that point's --set values.
 // A spec is built in code (a later `scalempa evaluate`) or read from a sweep file:
 //
-//   base: ../drone.yaml            # required; a run config, relative to the sweep file's folder
+//   base: ../drone.yaml            # a run config, relative to the sweep file's folder;
+//                                  # required unless an axis `base` gives it
 //   command: run                   # run (default) | plan
 //   planner: grid                  # only with command: plan: tree|tree-brute|grid|ompl
 //   tasks: tasks.json              # optional task file (--tasks), relative to the folder
@@ -13,13 +14,23 @@
 //     architecture.parallelism: [1, 2, 4]
 //     architecture.memories.exploration_tree.ports: {from: 1, to: 4, step: 1}
 //
-// Axis keys and values are not checked here: the child run is the one judge of a config, and a
-// point it rejects is a failed point, not a bad sweep.
+// Two axis keys are files, not config keys: `base` (the run config of each point, e.g. one per
+// robot) and `tasks` (the task file of each point, e.g. one per setting); they replace the
+// sweep's own base or tasks for that point (and the sweep's base may then be left out). Their
+// values are paths, taken from the sweep file's folder, and must be readable files. Zipped, they
+// run each robot on its own tasks.
+//
+// Other axis keys and values are not checked here: the child run is the one judge of a config,
+// and a point it rejects is a failed point, not a bad sweep.
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace scalempa {
+
+// The axis keys that name a point's run config and its task file.
+inline constexpr const char* kBaseAxis = "base";
+inline constexpr const char* kTasksAxis = "tasks";
 
 struct SweepAxis {
   std::string key;                  // a config key path, passed as --set key=value
@@ -42,9 +53,9 @@ struct SweepSpec {
 // Anything malformed throws InputError "FILE:LINE: key.path: what is wrong".
 SweepSpec parse_sweep_file(const std::string& path);
 
-// The checks a parsed file also gets (command, planner, mode, axes present and non-empty, zip
-// lengths, no axis also under set), for a spec built in code. Throws InputError naming
-// spec.source and the key.
+// The checks a parsed file also gets (base and tasks readable, command, planner, mode, axes
+// present and non-empty, file axes readable, zip lengths, no axis also under set), for a spec
+// built in code. Throws InputError naming spec.source and the key.
 void check_sweep_spec(const SweepSpec& spec);
 
 // The most points a sweep may expand to (a typo in a range should not fill a disk).
