@@ -1,6 +1,6 @@
 # The command-line program: a thin layer over the libraries, so tests link those directly.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/evaluate/*.cpp)
 add_library(scalempa_cli STATIC ${CLI_SOURCES})
 target_link_libraries(scalempa_cli PUBLIC scalempa_models scalempa_sim)
 # SQLite's C library writes `--ompl-db` (report/ompl_db.cpp). Debian's libsqlite3-dev ships a

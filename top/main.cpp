@@ -45,14 +45,18 @@ const std::map<std::string, Command>& commands() {
        {scalempa::cmd_bench_resources,
         "bench-resources CONFIG [--tasks N] [-j N] [--out FILE.md] [--json FILE] "
         "[--set key.path=value ...]"}},
+      {"evaluate",
+       {scalempa::cmd_evaluate,
+        "evaluate [--tasks-per-setting K] [-j N] [--out DIR] [--parts P,...] [--robots R,...] "
+        "[--ompl-db FILE] [--no-plots]"}},
       {"bench-planners",
        {scalempa::cmd_bench_planners,
         "bench-planners [--tasks N] [--seed S] [--planners tree,grid,ompl] "
         "[--settings all|drone|arms|ROBOT] [--out FILE.md] [--json FILE]"}},
       {"sweep",
        {scalempa::cmd_sweep,
-        "sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel] | sweep collect "
-        "DIR"}},
+        "sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel] [--ompl-db FILE] "
+        "| sweep collect DIR [--ompl-db FILE]"}},
   };
   return table;
 }

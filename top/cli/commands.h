@@ -11,6 +11,7 @@ int cmd_run(int argc, char** argv);
 int cmd_bench_planners(int argc, char** argv);
 int cmd_bench_sim(int argc, char** argv);
 int cmd_bench_resources(int argc, char** argv);
+int cmd_evaluate(int argc, char** argv);
 int cmd_sweep(int argc, char** argv);
 
 }  // namespace scalempa

@@ -1,0 +1,221 @@
+#include "top/evaluate/evaluate_summary.h"
+
+#include <filesystem>
+#include <map>
+
+#include "models/geometry/sat.h"
+#include "models/util/atomic_file.h"
+#include "top/sweep/sweep_dir.h"
+
+namespace scalempa {
+namespace {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+// The number at `path` in `j`, or null.
+Json at(const Json& j, std::initializer_list<const char*> path) {
+  const Json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k)) return nullptr;
+    p = &(*p)[k];
+  }
+  return p->is_number() || p->is_boolean() ? *p : Json(nullptr);
+}
+
+// The mean of tasks[i][field] over the tasks that have it as a number, or null.
+Json task_mean(const Json& report, const char* field) {
+  if (!report.is_object() || !report.contains("tasks")) return nullptr;
+  double sum = 0;
+  int n = 0;
+  for (const Json& t : report["tasks"]) {
+    if (t.contains(field) && t[field].is_number()) {
+      sum += t[field].get<double>();
+      ++n;
+    }
+  }
+  return n > 0 ? Json(sum / n) : Json(nullptr);
+}
+
+Json ratio(const Json& a, const Json& b) {
+  if (!a.is_number() || !b.is_number() || b.get<double>() == 0) return nullptr;
+  return a.get<double>() / b.get<double>();
+}
+
+int dof_of(const std::string& robot) {
+  static const std::map<std::string, int> dof = {
+      {"drone", 3}, {"viperx300", 5}, {"rozum", 6}, {"baxter", 7}};
+  const auto it = dof.find(robot);
+  return it == dof.end() ? 0 : it->second;
+}
+
+Json base_row(const EvalRow& row) {
+  return Json{{"robot", row.robot}, {"setting", row.setting}};
+}
+
+Json accelerator_row(const EvalRow& row, const Json& r) {
+  Json o = base_row(row);
+  o["success_rate"] = at(r, {"summary", "success_rate"});
+  o["latency_ms_mean"] = at(r, {"summary", "latency_ms", "mean"});
+  o["latency_ms_p99"] = at(r, {"summary", "latency_ms", "p99"});
+  o["batch_latency_ms_p99"] = at(r, {"summary", "batch_latency_ms", "p99"});
+  o["iterations_mean"] = at(r, {"summary", "iterations_mean"});
+  o["first_solution_iteration_mean"] = task_mean(r, "first_solution_iteration");
+  o["cycles_mean"] = task_mean(r, "cycles");
+  o["energy_per_plan_uj"] = at(r, {"power", "energy_uj_per_plan"});
+  o["area_mm2"] = at(r, {"area", "total_mm2"});
+  o["power_mw"] = at(r, {"power", "total_mw"});
+  o["schedule_efficiency"] = at(r, {"bounds", "schedule_efficiency"});
+  o["grid_hit_rate"] = at(r, {"stats", "grid_hit_rate"});
+  o["visited_cells_mean"] = at(r, {"stats", "visited_cells", "mean"});
+  o["probe_depth_p50"] = at(r, {"stats", "probe_depth", "p50"});
+  o["probe_depth_p90"] = at(r, {"stats", "probe_depth", "p90"});
+  o["probe_depth_p99"] = at(r, {"stats", "probe_depth", "p99"});
+  o["load_factor"] = at(r, {"stats", "load_factor"});
+  o["memory_kb_hashed"] = at(r, {"stats", "memory_kb", "hashed"});
+  o["memory_kb_dense"] = at(r, {"stats", "memory_kb", "dense"});
+  o["sat_candidates_per_obb"] = at(r, {"stats", "sat_candidates_per_obb", "mean"});
+  o["rewire_rate"] = at(r, {"stats", "rewire_rate"});
+  return o;
+}
+
+Json cpu_row(const EvalRow& row, const std::string& planner, const Json& r) {
+  Json o = base_row(row);
+  o["planner"] = planner;
+  o["success_rate"] = at(r, {"summary", "success_rate"});
+  o["wall_ms_mean"] = at(r, {"summary", "wall_ms", "mean"});
+  o["path_cost_mean"] = at(r, {"summary", "path_cost"});
+  o["iterations_mean"] = at(r, {"summary", "iterations_mean"});
+  const Json iterations = at(r, {"stats", "iterations"});
+  const Json distances = at(r, {"stats", "distance_evals"});
+  const Json sats = at(r, {"stats", "sat_tests"});
+  o["distance_evals_per_iteration"] = ratio(distances, iterations);
+  o["sat_tests_per_iteration"] = ratio(sats, iterations);
+  // Work as bench-planners counts it: a full SAT test's multiplies and D per distance.
+  if (distances.is_number() && sats.is_number()) {
+    const double work = sats.get<double>() * sat_full_op_count().multiplies +
+                        distances.get<double>() * dof_of(row.robot);
+    o["work_per_iteration"] = ratio(work, iterations);
+  } else {
+    o["work_per_iteration"] = nullptr;
+  }
+  return o;
+}
+
+}  // namespace
+
+std::vector<Json> part_reports(const std::string& dir, const EvalPart& part) {
+  const std::string folder = (fs::path(dir) / part.name).string();
+  std::vector<Json> out(part.rows.size());
+  if (!fs::exists(fs::path(folder) / "sweep.json")) return out;
+  const Json sweep = read_sweep_json(folder);
+  for (const Json& p : sweep["points"]) {
+    const std::size_t i = p["index"].get<std::size_t>();
+    const std::string pd = point_dir(folder, p["key"].get<std::string>());
+    if (i < out.size() && point_complete(pd)) out[i] = Json::parse(read_file(point_report(pd)));
+  }
+  return out;
+}
+
+Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>& settings,
+                          const std::vector<EvalPart>& parts, int tasks_per_setting) {
+  Json e;
+  e["format"] = "scalempa-evaluate";
+  e["version"] = 1;
+  e["tasks_per_setting"] = tasks_per_setting;
+  Json set = Json::array();
+  for (const EvalSetting& s : settings) {
+    Json row{{"robot", s.robot},
+             {"setting", s.label},
+             {"workspace", s.workspace},
+             {"obstacles", s.obstacles},
+             {"tasks_file", fs::relative(s.tasks_file, dir).string()},
+             {"kept", nullptr},
+             {"draws", nullptr}};
+    if (fs::exists(s.tasks_file)) {
+      // A kept task keeps its draw's id, so the last id tells the draws it took.
+      const Json tasks = Json::parse(read_file(s.tasks_file));
+      row["kept"] = tasks["tasks"].size();
+      if (!tasks["tasks"].empty()) row["draws"] = tasks["tasks"].back()["id"].get<int>() + 1;
+    }
+    set.push_back(row);
+  }
+  e["settings"] = set;
+  for (const char* key : {"accelerator", "cpu", "ablation", "multires", "dse_parallelism",
+                          "dse_memory", "dse_levels"})
+    e[key] = Json::array();
+  e["breakdown"] = Json::object();
+
+  for (const EvalPart& part : parts) {
+    const std::vector<Json> reports = part_reports(dir, part);
+    std::map<std::string, Json> baseline;  // ablation: the baseline latency per robot
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      const EvalRow& row = part.rows[i];
+      const Json& r = reports[i];
+      const Json latency = at(r, {"summary", "latency_ms", "mean"});
+      if (part.name == "accelerator") {
+        e["accelerator"].push_back(accelerator_row(row, r));
+        // The breakdown of the default design, on the drone's middle setting if it ran.
+        const bool first = e["breakdown"].empty();
+        if (r.is_object() && (first || (row.robot == "drone" && row.setting == "160/40"))) {
+          Json area = Json::object(), power = Json::object();
+          for (const Json& m : r["area"]["modules"]) area[m["name"].get<std::string>()] = m["mm2"];
+          for (const Json& m : r["power"]["modules"]) power[m["name"].get<std::string>()] = m["mw"];
+          e["breakdown"] = Json{{"robot", row.robot},
+                                {"setting", row.setting},
+                                {"area_mm2", area},
+                                {"power_mw", power},
+                                {"compute_share", at(r, {"area", "compute_share"})},
+                                {"buffers_share", at(r, {"area", "buffers_share"})},
+                                {"multipliers", at(r, {"area", "multipliers"})},
+                                {"adders", at(r, {"area", "adders"})},
+                                {"sram_kb", at(r, {"area", "sram_kb"})}};
+        }
+      } else if (part.name.rfind("cpu-", 0) == 0) {
+        e["cpu"].push_back(cpu_row(row, part.name.substr(4), r));
+      } else if (part.name == "ablation") {
+        if (row.value == "baseline") baseline[row.robot] = latency;
+        Json o = base_row(row);
+        o["config"] = row.value;
+        o["latency_ms_mean"] = latency;
+        o["speedup"] =
+            ratio(baseline.count(row.robot) ? baseline[row.robot] : Json(nullptr), latency);
+        e["ablation"].push_back(o);
+      } else if (part.name == "multires") {
+        Json o = base_row(row);
+        o["multi_resolution"] = row.value == "true";
+        o["latency_ms_mean"] = latency;
+        o["grid_hit_rate"] = at(r, {"stats", "grid_hit_rate"});
+        o["visited_cells_mean"] = at(r, {"stats", "visited_cells", "mean"});
+        e["multires"].push_back(o);
+      } else if (part.name == "dse-parallelism") {
+        Json o = base_row(row);
+        o["parallelism"] = std::stoi(row.value);
+        o["latency_ms_mean"] = latency;
+        o["area_mm2"] = at(r, {"area", "total_mm2"});
+        o["power_mw"] = at(r, {"power", "total_mw"});
+        o["energy_per_plan_uj"] = at(r, {"power", "energy_uj_per_plan"});
+        o["cycles_per_iteration"] =
+            ratio(task_mean(r, "cycles"), at(r, {"summary", "iterations_mean"}));
+        e["dse_parallelism"].push_back(o);
+      } else if (part.name == "dse-memory") {
+        Json o = base_row(row);
+        o["entries"] = std::stoi(row.value);
+        o["memory_kb"] = at(r, {"stats", "memory_kb", "hashed"});
+        o["probe_depth_mean"] = at(r, {"stats", "probe_depth", "mean"});
+        o["probe_depth_p99"] = at(r, {"stats", "probe_depth", "p99"});
+        o["load_factor"] = at(r, {"stats", "load_factor"});
+        o["latency_ms_mean"] = latency;
+        o["area_mm2"] = at(r, {"area", "total_mm2"});
+        e["dse_memory"].push_back(o);
+      } else if (part.name == "dse-levels") {
+        Json o = base_row(row);
+        o["levels"] = std::stoi(row.value);
+        o["latency_ms_mean"] = latency;
+        e["dse_levels"].push_back(o);
+      }
+    }
+  }
+  return e;
+}
+
+}  // namespace scalempa
