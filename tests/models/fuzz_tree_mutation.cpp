@@ -186,7 +186,7 @@ Mutated mutate_tree(Rng& rng, Json j, const std::vector<std::string>& raws,
   std::string text = emit(j);
   for (const auto& [ph, raw] : placeholders) {
     // YAML plain or JSON-quoted placeholder.
-    for (const std::string form : {"\"" + ph + "\"", ph}) {
+    for (const std::string& form : {"\"" + ph + "\"", ph}) {
       std::size_t at;
       while ((at = text.find(form)) != std::string::npos) text.replace(at, form.size(), raw);
     }
