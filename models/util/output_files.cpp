@@ -10,6 +10,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "models/util/signals_blocked.h"
+
 #include "models/util/input_error.h"
 
 namespace scalempa {
@@ -23,20 +25,6 @@ constexpr int kMaxTemporaries = 64;
 constexpr std::size_t kMaxName = 4096;
 char g_temporaries[kMaxTemporaries][kMaxName];
 volatile std::sig_atomic_t g_count = 0;
-
-class SignalsBlocked {
- public:
-  SignalsBlocked() {
-    sigset_t set;
-    sigemptyset(&set);
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, s);
-    sigprocmask(SIG_BLOCK, &set, &old_);
-  }
-  ~SignalsBlocked() { sigprocmask(SIG_SETMASK, &old_, nullptr); }
-
- private:
-  sigset_t old_;
-};
 
 void track(const std::string& name) {
   SignalsBlocked blocked;

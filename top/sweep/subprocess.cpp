@@ -10,25 +10,11 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "models/util/signals_blocked.h"
 #include "top/sweep/sweep_signals.h"
 
 namespace scalempa {
 namespace {
-
-class SignalsBlocked {
- public:
-  SignalsBlocked() {
-    sigset_t set;
-    sigemptyset(&set);
-    for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, s);
-    sigprocmask(SIG_BLOCK, &set, &old_);
-  }
-  ~SignalsBlocked() { sigprocmask(SIG_SETMASK, &old_, nullptr); }
-  const sigset_t& old() const { return old_; }
-
- private:
-  sigset_t old_;
-};
 
 ChildStatus status_of(int raw) {
   ChildStatus s;
