@@ -63,13 +63,8 @@ class BoundedFifo : public sc_core::sc_prim_channel,
   void write(T&& value) override { put(std::move(value)); }
 
   T read() override {
-    while (count_ == 0) {
-      const std::int64_t t0 = clock_.now();
-      ++waiting_readers_;
-      sc_core::wait(write_event_);
-      --waiting_readers_;
-      counts_.empty_stall_cycles += clock_.now() - t0;
-    }
+    stall_while([this] { return count_ == 0; }, write_event_, waiting_readers_,
+                counts_.empty_stall_cycles);
     account();
     T value = std::move(ring_[head_]);
     head_ = head_ + 1 == ring_.size() ? 0 : head_ + 1;
@@ -106,13 +101,8 @@ class BoundedFifo : public sc_core::sc_prim_channel,
       counts_.backpressure_cycles += k;
       clock_.wait(k);
     }
-    while (static_cast<int>(count_) >= depth_) {
-      const std::int64_t t0 = clock_.now();
-      ++waiting_writers_;
-      sc_core::wait(read_event_);
-      --waiting_writers_;
-      counts_.full_stall_cycles += clock_.now() - t0;
-    }
+    stall_while([this] { return static_cast<int>(count_) >= depth_; }, read_event_,
+                waiting_writers_, counts_.full_stall_cycles);
     account();
     std::size_t tail = head_ + count_;
     if (tail >= ring_.size()) tail -= ring_.size();
@@ -122,6 +112,20 @@ class BoundedFifo : public sc_core::sc_prim_channel,
     if (occupancy_ > counts_.max_occupancy) counts_.max_occupancy = occupancy_;
     ++counts_.writes;
     write_event_.notify();  // immediate, as read_event_
+  }
+
+  // Waits on `event` while `blocked()`, counted among the `waiting` (for the deadlock report)
+  // and its cycles added to `stall_cycles`.
+  template <class Blocked>
+  void stall_while(Blocked blocked, const sc_core::sc_event& event, int& waiting,
+                   std::int64_t& stall_cycles) {
+    while (blocked()) {
+      const std::int64_t t0 = clock_.now();
+      ++waiting;
+      sc_core::wait(event);
+      --waiting;
+      stall_cycles += clock_.now() - t0;
+    }
   }
 
   // Integrates occupancy over time for the time-weighted mean, in the kernel's integer time
