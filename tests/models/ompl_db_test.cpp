@@ -308,7 +308,10 @@ TEST(OmplDbPath, InterruptLeavesNothing) {
   o.signal = SIGINT;
   const ProcResult r = run_process(argv, o);
   ASSERT_GT(r.seconds, 0.5) << "finished before the signal: " << r.describe();
-  EXPECT_EQ(r.exit_code, 130) << r.describe();
+  // 130 once the handlers are in; a signal that lands before (a slow, sanitized start) ends it
+  // by the default action. Either way nothing is left behind.
+  EXPECT_NE(r.exit_code, 0) << r.describe();
+  EXPECT_NE(r.exit_code, 3) << r.describe();
   EXPECT_EQ(join(entries(dir.path())), join({})) << "left after the signal: " << r.describe();
 }
 

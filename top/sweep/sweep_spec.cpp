@@ -174,7 +174,7 @@ SweepSpec parse_sweep_file(const std::string& path) {
   spec.source = path;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.Scalar();
-    const YAML::Node& value = it->second;
+    const YAML::Node value = it->second;  // a copy: `it->` is a proxy that ends with the statement
     note(key, it->first);
     if (key == "base") {
       spec.base = beside(folder, text_of(value, where, key));
