@@ -26,26 +26,45 @@ nlohmann::ordered_json run_child(const std::string& who, const std::string& comm
   return nlohmann::ordered_json::parse(read_file(report));
 }
 
+namespace {
+
+// Calls task(i) for every i < n on up to `jobs` threads. Each worker thread only waits for its
+// child process; results land in their own slots, so nothing depends on which finished first.
+template <class Task>
+void for_each_in_parallel(std::size_t n, int jobs, Task task) {
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) task(i);
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+}
+
+}  // namespace
+
+std::vector<std::string> run_commands(const std::string& who,
+                                      const std::vector<std::string>& commands, int jobs) {
+  std::vector<std::string> errors(commands.size());
+  for_each_in_parallel(commands.size(), jobs, [&](std::size_t i) {
+    if (std::system((commands[i] + " > /dev/null").c_str()) != 0)
+      errors[i] = who + ": failed: " + commands[i];
+  });
+  return errors;
+}
+
 std::vector<nlohmann::ordered_json> run_children(const std::string& who,
                                                  const std::vector<ChildRun>& runs, int jobs,
                                                  std::vector<std::string>* errors) {
   std::vector<nlohmann::ordered_json> results(runs.size());
   errors->assign(runs.size(), "");
-  std::atomic<std::size_t> next{0};
-  // Each worker thread only waits for its child process; the results land in their own slots,
-  // so the output does not depend on which finished first.
-  auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      try {
-        results[i] = run_child(who, runs[i].command, runs[i].report);
-      } catch (const std::exception& e) {
-        (*errors)[i] = e.what();
-      }
+  for_each_in_parallel(runs.size(), jobs, [&](std::size_t i) {
+    try {
+      results[i] = run_child(who, runs[i].command, runs[i].report);
+    } catch (const std::exception& e) {
+      (*errors)[i] = e.what();
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  });
   return results;
 }
 

@@ -16,6 +16,11 @@ std::string self_path(const std::string& who);
 nlohmann::ordered_json run_child(const std::string& who, const std::string& command,
                                  const std::string& report);
 
+// Runs every shell command (stdout discarded), up to `jobs` at a time; error i is empty if
+// command i succeeded, else names `who` and the command.
+std::vector<std::string> run_commands(const std::string& who,
+                                      const std::vector<std::string>& commands, int jobs);
+
 // Runs every command, up to `jobs` at a time; result i belongs to command i. A failed command's
 // result is null and its error is in `errors[i]`.
 struct ChildRun {

@@ -11,13 +11,11 @@
 // point failed, 2 for bad input, 128 + a signal.
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 #include "models/config/run_config.h"
 #include "models/util/atomic_file.h"
@@ -71,18 +69,8 @@ void make_task_sets(const std::vector<EvalSetting>& settings, long long k, int j
   }
   if (runs.empty()) return;
   std::cerr << "evaluate: certifying " << runs.size() << " task sets of " << k << " tasks\n";
-  // Each worker thread waits for its child; gen-tasks writes its file whole or not at all.
-  std::vector<std::string> errors(runs.size());
-  std::vector<std::thread> pool;
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < runs.size(); i = next++) {
-      if (std::system((runs[i] + " > /dev/null").c_str()) != 0)
-        errors[i] = "evaluate: failed: " + runs[i];
-    }
-  };
-  for (int j = 0; j < std::max(1, jobs); ++j) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
+  // gen-tasks writes its file whole or not at all, so a failed set leaves nothing to reuse.
+  const std::vector<std::string> errors = run_commands("evaluate", runs, jobs);
   for (const std::string& e : errors)
     if (!e.empty()) throw InputError(e);
 }

@@ -61,30 +61,23 @@ void SweepProgress::update(int done, int failed) {
   if (!tty_ && !drawn_ && since < kPlainEverySeconds) return;  // short sweeps: only the final line
   last_ = now;
   drawn_ = true;
-  const std::string text = line(done, failed);
+  print(line(done, failed), false);
+}
+
+void SweepProgress::finish(int done, int failed) {
+  print(line(done, failed), true);
+}
+
+void SweepProgress::print(const std::string& text, bool last) {
   if (tty_) {
-    // Padded over the previous line, which may have been longer.
     std::string padded = text;
     if (padded.size() < last_line_.size())
       padded += std::string(last_line_.size() - padded.size(), ' ');
-    std::fprintf(stderr, "\r%s", padded.c_str());
+    std::fprintf(stderr, last ? "\r%s\n" : "\r%s", padded.c_str());
   } else {
     std::fprintf(stderr, "%s\n", text.c_str());
   }
   last_line_ = text;
-  std::fflush(stderr);
-}
-
-void SweepProgress::finish(int done, int failed) {
-  const std::string text = line(done, failed);
-  if (tty_) {
-    std::string padded = text;
-    if (padded.size() < last_line_.size())
-      padded += std::string(last_line_.size() - padded.size(), ' ');
-    std::fprintf(stderr, "\r%s\n", padded.c_str());
-  } else {
-    std::fprintf(stderr, "%s\n", text.c_str());
-  }
   std::fflush(stderr);
 }
 

@@ -19,6 +19,9 @@ class SweepProgress {
 
  private:
   std::string line(int done, int failed) const;
+  // Writes `text`: on a terminal over the previous line (padded, as that one may have been
+  // longer), ending the line only if `last`; otherwise as a line of its own.
+  void print(const std::string& text, bool last);
   int total_, already_;
   bool tty_;
   std::chrono::steady_clock::time_point start_, last_;
