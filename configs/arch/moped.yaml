@@ -10,10 +10,13 @@
 #    two-stage collision processing; packing, layout and fan-out 8 ours):
 #    collision_check.variant mbr_tree, modules/collision_check/mbr_tree_collision_check.cpp.
 #  - one sample per iteration (MOPED is sequential RRT*; ScaleMPA's batches are its own T1), with
-#    its speculative processing read as the next iteration's search overlapping this one's commit
-#    (speculation depth 2). MOPED re-executes a mis-speculated iteration to stay exact; ours
-#    commits against the tree one iteration old, as ScaleMPA's batches do, and pays no re-execution:
-#    an advantage to MOPED, ours.
+#    its correctness-ensured speculative processing read as the next iteration's search
+#    overlapping this one's commit (speculation depth 2), then checked against the node this
+#    commit added: if that node is nearer the sample than the x_nearest found, or within r_near
+#    of x_new, the iteration's search, steering and extension check run again on the tree as it
+#    is now (tree_refinement.reexecute; kernel RrtKernel::revalidate, so `plan` plans alike).
+#    The check's rule and its unit (one distance per cycle) are ours: MOPED names the technique,
+#    not its mechanism. With exact search this plans what sequential RRT* plans.
 #  - approximate neighbour search (MOPED names it, not its rule): a nearest query stops after
 #    reading mbr_nn_leaves = 2 leaf records (ours; kernel MbrTreeIndex, so `plan` plans alike).
 #    On 10 drone / ViperX 300 tasks it keeps 0.99 / 0.91 of the exact nearest answers (1 leaf:
@@ -41,3 +44,4 @@ collision_check:
 tree_refinement:
   variant: speculative
   speculation_depth: 2
+  reexecute: true   # correctness-ensured speculation (see above)

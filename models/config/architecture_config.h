@@ -257,6 +257,12 @@ struct TreeRefinementConfig {
   // smallest depth at which the front of one batch overlaps the commit of the one before, as the
   // paper's pipeline does (our choice: the paper gives no depth).
   int speculation_depth = 2;
+  // Correctness-ensured speculation (MOPED's): at its back a batch whose front a later commit
+  // made stale (a node committed since its view is nearer a sample than its x_nearest, or within
+  // r_near of an x_new) runs its front again on the tree as it is now; with exact neighbour
+  // search the plan is then the D = 1 plan. false: ScaleMPA's, the front's result stands.
+  // It changes what is planned, so the planner gets it too (planner.reexecute_stale).
+  bool reexecute = false;
 
   template <class V>
   void visit(V& v) {
@@ -264,6 +270,10 @@ struct TreeRefinementConfig {
     v.integer("cost_units", cost_units, between(1, 1024), "cost adders and comparators");
     v.integer("speculation_depth", speculation_depth, between(1, 8),
               "batches in flight: batch k searches the tree committed through batch k - D");
+    v.flag("reexecute", reexecute,
+           "re-run a batch's front that later commits made stale (MOPED's speculation)");
+    v.check(!reexecute || speculation_depth > 1, "reexecute",
+            "re-execution needs speculation_depth > 1 (at 1 no front is ever stale)");
   }
 };
 

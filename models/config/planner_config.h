@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "models/config/datapath_config.h"
 #include "models/config/collision_filter_kind.h"
+#include "models/config/datapath_config.h"
 #include "models/config/neighbor_index_kind.h"
 #include "models/config/visitor.h"
 
@@ -152,6 +152,9 @@ struct PlannerConfig {
   // (architecture.memories.exploration_tree.nodes; 0: no limit).
   int speculation_depth = 1;
   int tree_capacity = 0;
+  // Re-run a batch's front that later commits made stale
+  // (architecture.tree_refinement.reexecute; see RrtKernel::revalidate).
+  bool reexecute_stale = false;
   // The MBR-tree index's fan-out (architecture.neighbor_search.mbr_fanout): its results are
   // exact whatever the fan-out, so it changes only the work counted, not what is planned.
   int mbr_fanout = 8;

@@ -50,6 +50,7 @@ struct RunConfig {
     // The grid memories' sizes are the architecture's; the software planner plans with them.
     copy_memory_sizes(architecture.memories, planner);
     planner.speculation_depth = architecture.tree_refinement.speculation_depth;
+    planner.reexecute_stale = architecture.tree_refinement.reexecute;
     planner.mbr_fanout = architecture.neighbor_search.mbr_fanout;
     planner.mbr_nn_leaves = architecture.neighbor_search.mbr_nn_leaves;
     planner.datapath = architecture.datapath;

@@ -21,6 +21,9 @@ class NeighborIndex {
   virtual void near(const Config& q, double r, std::vector<int>& out, PlanStats& stats) = 0;
   // Called once per batch, before its queries (the grid index selects its level here).
   virtual void begin_batch(PlanStats& /*stats*/) {}
+  // Batch `batch`'s front runs again (RrtKernel::revalidate): its view becomes the index as it
+  // stands. The planner's queries always search the index as it stands.
+  virtual void replay_batch(std::int64_t /*batch*/) {}
   // Final memory figures for the report.
   virtual void finish(PlanStats& /*stats*/) const {}
 };

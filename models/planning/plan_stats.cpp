@@ -28,6 +28,9 @@ void PlanStats::merge(const PlanStats& o) {
   rewires += o.rewires;
   rewire_conflicts += o.rewire_conflicts;
   folds += o.folds;
+  stale_checks += o.stale_checks;
+  replayed_batches += o.replayed_batches;
+  replayed_samples += o.replayed_samples;
   load_factor = std::max(load_factor, o.load_factor);
   obstacle_load_factor = std::max(obstacle_load_factor, o.obstacle_load_factor);
   memory_kb_hashed = std::max(memory_kb_hashed, o.memory_kb_hashed);
@@ -69,6 +72,12 @@ nlohmann::ordered_json PlanStats::to_json() const {
   if (index_records.count() > 0) {
     j["bound_evals"] = bound_evals;
     j["index_records"] = index_records.summary();
+  }
+  if (stale_checks > 0 || replayed_batches > 0) {
+    j["reexecution"] = {{"stale_checks", stale_checks},
+                        {"replayed_batches", replayed_batches},
+                        {"replayed_samples", replayed_samples},
+                        {"replay_rate", ratio(replayed_batches, batches)}};
   }
   if (nn_checked > 0) {
     j["nn_exact_match_rate"] = ratio(nn_exact, nn_checked);

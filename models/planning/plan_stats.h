@@ -53,6 +53,11 @@ struct PlanStats {
   std::int64_t rewires = 0;
   std::int64_t rewire_conflicts = 0;  // speculative rewires discarded by the commit protocol
   std::int64_t folds = 0;             // coarse grid levels folded into finer ones
+  // Correctness-ensured speculation only (reported when it ran): (node, sample) pairs compared
+  // to find stale fronts, and the batches and samples whose fronts ran again.
+  std::int64_t stale_checks = 0;
+  std::int64_t replayed_batches = 0;
+  std::int64_t replayed_samples = 0;
   // Memory.
   double load_factor = 0;  // node Grid Memory, occupied / entries, at the end (max over tasks)
   double obstacle_load_factor = 0;  // obstacle Grid Memory, the same

@@ -32,6 +32,7 @@ RrtKernel::RrtKernel(const PlannerConfig& config, const Robot& robot, const Task
       origin_(robot.lower()),
       filter_cell_(config.node_grid.cell(config.stride)),
       depth_(std::max(1, config.speculation_depth)),
+      reexecute_(config.reexecute_stale),
       capacity_(config.tree_capacity) {
   tree_.add(task.start, -1, 0);
   if (config.time_limit_s > 0) {
@@ -138,6 +139,48 @@ void RrtKernel::set_near(Candidate& c, std::vector<int> near) {
   c.near = std::move(near);
   c.near_distance.clear();
   for (int k : c.near) c.near_distance.push_back((tree_.q(k) - c.x_new).norm());
+}
+
+bool RrtKernel::revalidate(std::vector<Candidate>& batch) {
+  if (batch.empty()) return false;
+  BatchView& v = views_[static_cast<std::size_t>(batch.front().batch - views_.front().batch)];
+  const int size = tree_.size();
+  const double r = RrtStarPlanner::near_radius(config_, size, robot_.dof());
+  bool stale = false;
+  for (const Candidate& c : batch) {
+    // Every pair is compared (the hardware streams the new nodes past every candidate).
+    const double nearest_d2 = (tree_.q(c.nearest) - c.x_rand).squaredNorm();
+    for (int id = v.visible; id < size; ++id) {
+      ++stats_.stale_checks;
+      stale |= (tree_.q(id) - c.x_rand).squaredNorm() < nearest_d2;
+      if (!c.alive) continue;
+      ++stats_.stale_checks;
+      stale |= (tree_.q(id) - c.x_new).squaredNorm() <= r * r;
+    }
+  }
+  v.visible = size;
+  v.radius = r;
+  if (!stale) {
+    // The index's own test (squared distances against r^2), so cutting equals searching anew.
+    for (Candidate& c : batch) {
+      std::vector<int> kept;
+      for (int id : c.near) {
+        if ((tree_.q(id) - c.x_new).squaredNorm() <= r * r) kept.push_back(id);
+      }
+      if (kept.size() != c.near.size()) set_near(c, std::move(kept));
+    }
+    return false;
+  }
+  ++stats_.replayed_batches;
+  stats_.replayed_samples += static_cast<std::int64_t>(batch.size());
+  for (Candidate& c : batch) {
+    Candidate sample;
+    sample.batch = c.batch;
+    sample.index = c.index;
+    sample.x_rand = c.x_rand;
+    c = std::move(sample);
+  }
+  return true;
 }
 
 std::vector<ParentOption> RrtKernel::parent_options(const Candidate& c) const {

@@ -120,6 +120,16 @@ class RrtKernel {
   // cell. Returns the number of earlier candidates compared.
   int deduplicate_one(const std::vector<Candidate>& earlier, std::size_t n, Candidate& c);
   void set_near(Candidate& c, std::vector<int> near);
+  // Correctness-ensured speculation (planner.reexecute_stale, D > 1), at a batch's back before
+  // choose_parent, with its candidates in sample order. Its front is stale if a node committed
+  // since its view (ids view.visible .. size - 1) is strictly nearer a sample than its
+  // x_nearest, or within the current r_near of a surviving x_new. Then the batch's view becomes
+  // the tree as it is now, its candidates are its samples again (x_rand only), and it returns
+  // true: the caller runs steps 2-4 and set_near on them anew, against that view. Otherwise
+  // X_near is cut to the current r_near (the tree grew since the view) and it returns false.
+  // With an exact neighbour index the plan is then the D = 1 plan.
+  bool reexecutes() const { return reexecute_ && depth_ > 1; }
+  bool revalidate(std::vector<Candidate>& batch);
   // Back. Step 5: the parent is the first option whose motion is free (choose_parent), given
   // the options in cost order (ties by id); options after x_nearest are never needed.
   std::vector<ParentOption> parent_options(const Candidate& c) const;
@@ -156,6 +166,7 @@ class RrtKernel {
   Config origin_;
   double filter_cell_;
   int depth_;
+  bool reexecute_;
   int capacity_;
   std::deque<BatchView> views_;  // batches begun and not yet ended, oldest first
   std::int64_t next_batch_ = 0;  // the next batch to begin

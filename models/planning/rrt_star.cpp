@@ -51,39 +51,42 @@ PlanResult RrtStarPlanner::plan(const Task& task, const PlanOptions& options) {
   };
   std::deque<InFlight> in_flight;
   std::vector<int> near;
+  // Steps 2-4 and set_near for a batch's samples, against its view (the whole tree now: a
+  // front runs before the backs of the D - 1 batches before it; a replay once they ran).
+  const auto look_up = [&](std::vector<Candidate>& batch, double radius) {
+    for (Candidate& c : batch) {
+      const int nearest = index->nearest(c.x_rand, st);
+      if (options.nn_check) {
+        PlanStats unseen;  // the check is not the planner's work
+        const double exact =
+            (tree.q(BruteForceIndex(tree).nearest(c.x_rand, unseen)) - c.x_rand).norm();
+        const double found = (tree.q(nearest) - c.x_rand).norm();
+        ++st.nn_checked;
+        if (found <= exact + 1e-12) ++st.nn_exact;
+        st.nn_distance_increase.add(exact > 0 ? (found - exact) / exact : 0.0);
+      }
+      k.steer(c, nearest);
+    }
+    k.deduplicate(batch);
+    for (Candidate& c : batch) {
+      if (c.alive && !free(tree.q(c.nearest), c.x_new)) c.alive = false;
+    }
+    for (Candidate& c : batch) {
+      if (!c.alive) continue;
+      index->near(c.x_new, radius, near, st);
+      k.set_near(c, near);
+    }
+  };
   for (;;) {
     const bool more = !k.finished();
     if (more) {
-      // Front: against the tree as committed through this batch - D, which is the whole tree
-      // now (the backs of the D - 1 batches before it have not run yet).
       InFlight f;
       f.sat_before = st.sat_tests;
       f.dist_before = st.distance_evals;
       index->begin_batch(st);
-      k.begin_batch();
+      const BatchView& view = k.begin_batch();
       f.batch = k.draw_batch(&f.drawn);
-      for (Candidate& c : f.batch) {
-        const int nearest = index->nearest(c.x_rand, st);
-        if (options.nn_check) {
-          PlanStats unseen;  // the check is not the planner's work
-          const double exact =
-              (tree.q(BruteForceIndex(tree).nearest(c.x_rand, unseen)) - c.x_rand).norm();
-          const double found = (tree.q(nearest) - c.x_rand).norm();
-          ++st.nn_checked;
-          if (found <= exact + 1e-12) ++st.nn_exact;
-          st.nn_distance_increase.add(exact > 0 ? (found - exact) / exact : 0.0);
-        }
-        k.steer(c, nearest);
-      }
-      k.deduplicate(f.batch);
-      for (Candidate& c : f.batch) {
-        if (c.alive && !free(tree.q(c.nearest), c.x_new)) c.alive = false;
-      }
-      for (Candidate& c : f.batch) {
-        if (!c.alive) continue;
-        index->near(c.x_new, k.near_radius(), near, st);
-        k.set_near(c, near);
-      }
+      look_up(f.batch, view.radius);
       in_flight.push_back(std::move(f));
     }
     if (in_flight.empty()) break;
@@ -92,6 +95,11 @@ PlanResult RrtStarPlanner::plan(const Task& task, const PlanOptions& options) {
     if (k.memory_full()) break;
     // Back of the oldest batch: on the tree as committed through the batch before it.
     InFlight& b = in_flight.front();
+    if (k.reexecutes() && k.revalidate(b.batch)) {
+      const std::int64_t batch = b.batch.front().batch;
+      index->replay_batch(batch);
+      look_up(b.batch, k.view(batch).radius);
+    }
     for (Candidate& c : b.batch) {
       if (!c.alive) continue;
       k.choose_parent(c, free);

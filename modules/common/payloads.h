@@ -4,14 +4,17 @@
 // its nearest node, x_new, X_near, parent and rewires) flows from Sampling through Neighbor
 // Search and Collision Check to Tree Refinement, each adding what it computed.
 #include <cstdint>
+#include <vector>
 
 #include "models/planning/rrt_kernel.h"
 
 namespace scalempa {
 
-// Tree Refinement -> Sampling: draw the next batch.
+// Tree Refinement -> Sampling: draw the next batch, or (`replay` not empty) send a stale batch's
+// samples through the front again (RrtKernel::revalidate); no header follows a replay.
 struct BatchStart {
   std::int64_t batch = 0;
+  std::vector<Candidate> replay;
 };
 
 // A job for a Neighbor Search lane: the nearest node to c.x_rand (from Sampling; `batch_size`

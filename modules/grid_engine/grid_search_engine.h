@@ -20,6 +20,8 @@ class GridSearchEngine : public GridEngineIf {
 
   ModuleDesign inventory() const override;
   void begin_batch() override;
+  // The grid's view is a register copy: no memory traffic.
+  void replay_batch(std::int64_t batch) override { index().replay_batch(batch); }
   int nearest(const Config& q, std::int64_t batch, int* candidates) override;
   std::vector<int> neighborhood(const Config& q, double r, std::int64_t batch,
                                 int* candidates) override;

@@ -15,6 +15,8 @@ class GridSearchIf : public virtual sc_core::sc_interface {
  public:
   // Level selection at a batch start (and folding, whose re-insertion is memory traffic).
   virtual void begin_batch() = 0;
+  // Batch `batch`'s front runs again (RrtKernel::revalidate): it now sees the grid as it stands.
+  virtual void replay_batch(std::int64_t batch) = 0;
   // The nearest node to q as batch `batch` sees the grid (its level, and the nodes committed
   // before it began: batches overlap, see RrtKernel); `candidates` gets the number of nodes
   // found in the cells read, whose configurations the caller compares.

@@ -15,6 +15,7 @@ class NoGridEngine : public GridEngineIf {
 
   ModuleDesign inventory() const override { return {"neighbor_search", "", {}, {}, {}}; }
   void begin_batch() override {}
+  void replay_batch(std::int64_t) override {}
   int nearest(const Config&, std::int64_t, int*) override {
     throw std::logic_error(lookup_error());
   }

@@ -45,9 +45,18 @@ std::int64_t SamplingModule::batch_cycles(std::int64_t n) const {
 
 void SamplingModule::run() {
   for (;;) {
-    go->read();
+    BatchStart order = go->read();
     TaskContext& t = task();
     const std::int64_t start = ctx_.clock.now();
+    if (!order.replay.empty()) {
+      // The samples come back from the batch buffer: one cycle, no draw, no filter.
+      unit_->work(ctx_.clock, 1);
+      ctx_.trace.record("sampling", "lfsr+filter", "replay", start, ctx_.clock.now());
+      const int size = static_cast<int>(order.replay.size());
+      for (Candidate& c : order.replay)
+        search_jobs->write({SearchJob::kNearest, std::move(c), size});
+      continue;
+    }
     int drawn = 0;
     std::vector<Candidate> batch = t.kernel.draw_batch(&drawn);
     const std::int64_t n = drawn;

@@ -14,7 +14,9 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
     : TreeRefinementIf(name, ctx),
       max_in_flight_(max_in_flight > 0 ? max_in_flight : ctx.arch.fifos.cc_responses),
       unit_(ctx.unit("tr.refine", "tr_refine")),
-      commit_unit_(ctx.unit("tr.update", "tr_update")) {
+      commit_unit_(ctx.unit("tr.update", "tr_update")),
+      validate_unit_(ctx.planner.reexecute_stale ? ctx.unit("tr.validate", "tr_validate")
+                                                 : nullptr) {
   // Cost-to-come and rewire-cost additions; the comparisons ordering parents and deciding
   // rewires (each reads a neighbour's ID and cost from the batch buffer); a descendant whose cost
   // a committed rewire changed.
@@ -26,6 +28,15 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
   cost_add_ = actions_.declare("cost_adds", add);
   cost_compare_ = actions_.declare("cost_compares", compare);
   cost_update_ = actions_.declare("cost_updates", update);
+  if (ctx.planner.reexecute_stale) {
+    // A stale check: a D-dimensional squared distance and its compare (with x_nearest's
+    // distance or r_near^2), on the validation unit.
+    OperationCounts pair;
+    pair.multiplies = ctx.robot.dof();
+    pair.additions = 2.0 * ctx.robot.dof() - 1;
+    pair.comparisons = 1;
+    stale_check_ = actions_.declare("stale_checks", pair);
+  }
   sc_core::sc_spawn([this] { input_thread(); }, "input");
   sc_core::sc_spawn([this] { response_thread(); }, "responses");
   sc_core::sc_spawn([this] { control_thread(); }, "control");
@@ -50,6 +61,14 @@ ModuleDesign TreeRefinementModule::inventory() const {
   // (2 x local_capacity IDs with their costs).
   m.parts.push_back({"batch buffer", Primitive::kFifoBit,
                      N * (config_bits + kIdBits + 32 + 2 * lc * (kIdBits + 32))});
+  if (ctx_.planner.reexecute_stale) {
+    // The validation unit: one D-dimensional distance per cycle (D multipliers, D subtractors,
+    // a D-input adder tree) and its comparator. Ours: MOPED does not describe its check.
+    const int D = ctx_.arch.max_dof;
+    m.parts.push_back({"validation multipliers", Primitive::kMultiplier, D});
+    m.parts.push_back({"validation adders", Primitive::kAdder, 2 * D - 1});
+    m.parts.push_back({"validation comparator", Primitive::kComparator, 1});
+  }
   return m;
 }
 
@@ -251,8 +270,45 @@ bool TreeRefinementModule::start_batch() {
   ctx_.trace.set_context(t.task.id, t.batch_index);
   engine->begin_batch();
   t.kernel.begin_batch();
-  go->write({t.batch_index});
+  go->write({t.batch_index, {}});
   ++t.batch_index;
+  return true;
+}
+
+void TreeRefinementModule::collect(BatchBuffer& b, std::vector<Candidate>& candidates,
+                                   bool refine_now) {
+  // The batch buffer, in sample order: a candidate stays where its sample was drawn.
+  for (int processed = 0; processed < b.count; ++processed) {
+    RefineMessage m = next_message(b);
+    Candidate& slot = candidates[static_cast<std::size_t>(m.candidate.index)];
+    slot = std::move(m.candidate);
+    if (refine_now && m.kind == RefineMessage::kReady) queue_refine(slot);
+  }
+}
+
+void TreeRefinementModule::queue_refine(Candidate& c) {
+  to_refine_.push_back(&c);
+  ++refining_;
+  refine_queued_.notify(sc_core::SC_ZERO_TIME);
+}
+
+bool TreeRefinementModule::revalidate(std::int64_t batch, std::vector<Candidate>& candidates) {
+  TaskContext& t = task();
+  const std::int64_t t0 = ctx_.clock.now();
+  const int fresh = t.kernel.tree().size() - t.kernel.view(batch).visible;
+  const std::int64_t checks_before = t.stats.stale_checks;
+  const bool stale = t.kernel.revalidate(candidates);
+  const std::int64_t pairs = t.stats.stale_checks - checks_before;
+  // The nodes committed since the view are read once and streamed past every candidate: one
+  // distance per cycle on the validation unit.
+  tree_memory.access(ctx_.clock, 0, fresh, false, false);
+  actions_.count(stale_check_, pairs);
+  validate_unit_->work(ctx_.clock, std::max<std::int64_t>(1, pairs));
+  ctx_.trace.record("tree_refinement", "validate", stale ? "stale: replay" : "fresh", t0,
+                    ctx_.clock.now());
+  if (!stale) return false;
+  engine->replay_batch(batch);
+  go->write({batch, candidates});
   return true;
 }
 
@@ -261,16 +317,14 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
   BatchBuffer& b = batches_[batch];
   while (!b.header) sc_core::wait(buffered_);
   ctx_.trace.set_context(t.task.id, batch);
-  // The batch buffer, in sample order: a candidate stays where its sample was drawn.
   std::vector<Candidate> candidates(static_cast<std::size_t>(b.count));
-  for (int processed = 0; processed < b.count; ++processed) {
-    RefineMessage m = next_message(b);
-    Candidate& slot = candidates[static_cast<std::size_t>(m.candidate.index)];
-    slot = std::move(m.candidate);
-    if (!discard && m.kind == RefineMessage::kReady) {
-      to_refine_.push_back(&slot);
-      ++refining_;
-      refine_queued_.notify(sc_core::SC_ZERO_TIME);
+  // With re-execution nothing is refined before the batch is known fresh.
+  const bool validate = !discard && t.kernel.reexecutes();
+  collect(b, candidates, !discard && !validate);
+  if (validate) {
+    if (revalidate(batch, candidates)) collect(b, candidates, false);
+    for (Candidate& c : candidates) {
+      if (c.alive) queue_refine(c);
     }
   }
   while (refining_ > 0) sc_core::wait(refined_);

@@ -9,7 +9,10 @@
 // motion checks issued together, up to the credit limit, and the first free one taken) and its
 // speculative rewires (all gaining x_near checked at once); then the tree-update logic commits
 // the batch in sample order: node write, insertion into every grid level, the rewires that
-// survive the commit protocol with their cost propagation, and the goal connection.
+// survive the commit protocol with their cost propagation, and the goal connection. With
+// re-execution (architecture.tree_refinement.reexecute) a batch's back first checks its front
+// against the nodes committed since its view, on the validation unit, and a stale batch's
+// samples go back through Sampling and the front before any candidate is refined.
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -48,6 +51,13 @@ class TreeRefinementModule : public TreeRefinementIf {
   // messages are still awaited, so no work of this task is left when the next one starts).
   void back(std::int64_t batch, bool discard);
   RefineMessage next_message(BatchBuffer& b);
+  // Takes the batch's b.count messages into `candidates` (in sample order), queueing the ready
+  // ones for refinement if `refine_now`.
+  void collect(BatchBuffer& b, std::vector<Candidate>& candidates, bool refine_now);
+  void queue_refine(Candidate& c);
+  // Correctness-ensured speculation: checks the batch's front against the nodes committed
+  // since its view and, if stale, sends its samples through the front again. True if it did.
+  bool revalidate(std::int64_t batch, std::vector<Candidate>& candidates);
   void refine(Candidate& c);
   void commit(std::vector<Candidate>& batch);
 
@@ -79,7 +89,8 @@ class TreeRefinementModule : public TreeRefinementIf {
   int max_in_flight_;
   UnitActivity* unit_;
   UnitActivity* commit_unit_;
-  ActionCounter::Id cost_add_, cost_compare_, cost_update_;
+  UnitActivity* validate_unit_;  // with re-execution only
+  ActionCounter::Id cost_add_, cost_compare_, cost_update_, stale_check_ = 0;
 };
 
 }  // namespace scalempa

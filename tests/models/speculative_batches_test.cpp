@@ -103,6 +103,50 @@ TEST(SpeculativeBatches, DepthChangesThePlanReproducibly) {
   EXPECT_GT(differ, 0);
 }
 
+// Correctness-ensured speculation (planner.reexecute_stale): with an exact neighbour search a
+// stale front runs again and a fresh one keeps its result, so a depth-D plan is the barrier's
+// (D = 1) plan, node for node. Termination by the iteration cap alone, so both runs commit the
+// same batches (a first solution would stop D = 1 a batch earlier: see rrt_kernel.h).
+TEST(SpeculativeBatches, ReexecutionWithExactSearchPlansTheBarrierPlan) {
+  const grid_planner_test::Bench& b = grid_planner_test::setup("drone");
+  for (NeighborIndexKind kind : {NeighborIndexKind::kBrute, NeighborIndexKind::kMbrTree}) {
+    for (int n : {1, 2}) {
+      PlannerConfig c = b.config;
+      c.features.neighbor_index = kind;
+      c.samples_per_batch = n;
+      c.max_iterations = 500;
+      c.refine_iterations = 1000000;
+      auto plan = [&](int depth, bool reexecute) {
+        PlannerConfig d = c;
+        d.speculation_depth = depth;
+        d.reexecute_stale = reexecute;
+        std::vector<PlanResult> out;
+        const auto planner = make_planner("grid", d, b.robot);
+        for (const Task& t : b.tasks.tasks) out.push_back(planner->plan(t, {}));
+        return out;
+      };
+      const std::vector<PlanResult> barrier = plan(1, false);
+      for (int depth : {2, 4}) {
+        const std::vector<PlanResult> exact = plan(depth, true), stale = plan(depth, false);
+        std::int64_t replayed = 0;
+        int differ = 0;
+        for (std::size_t i = 0; i < barrier.size(); ++i) {
+          EXPECT_EQ(exact[i].tree_q, barrier[i].tree_q) << "task " << i << " D " << depth;
+          EXPECT_EQ(exact[i].tree_parent, barrier[i].tree_parent);
+          EXPECT_EQ(exact[i].path_cost, barrier[i].path_cost);
+          EXPECT_EQ(barrier[i].stats.stale_checks, 0);
+          EXPECT_GT(exact[i].stats.stale_checks, 0);
+          replayed += exact[i].stats.replayed_batches;
+          differ += stale[i].tree_parent != barrier[i].tree_parent;
+        }
+        // Not vacuous: fronts did go stale, and without re-execution the plan is another.
+        EXPECT_GT(replayed, 0);
+        EXPECT_GT(differ, 0);
+      }
+    }
+  }
+}
+
 // At most tree_capacity nodes: the task ends memory_full with the tree full, and a task solved
 // before that keeps its solution.
 TEST(TreeCapacity, AFullTreeEndsTheTaskMemoryFull) {

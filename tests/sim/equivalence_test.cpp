@@ -122,6 +122,48 @@ INSTANTIATE_TEST_SUITE_P(DepthsBrute, SpeculativeEquivalenceTest,
                                           testing::Values(2), testing::Values(true)),
                          spec_name);
 
+// Correctness-ensured speculation (architecture.tree_refinement.reexecute): the Tree Refinement
+// Module checks each batch against the nodes committed since its view and sends a stale one's
+// samples through Sampling, Neighbor Search and Collision Check again; the model still plans
+// what the software planner plans, with every Neighbor Search variant, and fronts do go stale.
+using ReexecParam = std::tuple<std::string, int, int, std::string>;  // robot, D, N, NS variant
+
+class ReexecutionEquivalenceTest : public SimTest,
+                                   public testing::WithParamInterface<ReexecParam> {};
+
+TEST_P(ReexecutionEquivalenceTest, SimulatedPlanEqualsSoftwarePlan) {
+  const auto& [robot, depth, n, variant] = GetParam();
+  Overrides overrides = {{"architecture.tree_refinement.speculation_depth", std::to_string(depth)},
+                         {"architecture.tree_refinement.reexecute", "true"},
+                         {"planner.samples_per_batch", std::to_string(n)},
+                         {"planner.max_iterations", robot == "drone" ? "600" : "400"}};
+  if (variant != "grid") {
+    overrides["architecture.neighbor_search.variant"] = variant;
+    overrides["planner.features.grid_neighbor_search"] = "false";
+  }
+  const RunConfig config = load_config(robot, overrides, 2);
+  ASSERT_TRUE(config.planner.reexecute_stale);
+  const Workload workload = make_workload(config);
+  const SimRunResult sim = run_sim(config, workload);
+  ASSERT_FALSE(sim.deadlock) << sim.deadlock_report;
+  const std::vector<PlanResult> sw = run_software(config, workload);
+  expect_same_plans(plans_of(sim), sw);
+  std::int64_t replayed = 0;
+  for (const PlanResult& p : sw) replayed += p.stats.replayed_batches;
+  EXPECT_GT(replayed, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fronts, ReexecutionEquivalenceTest,
+                         testing::Values(ReexecParam{"drone", 2, 2, "grid"},
+                                         ReexecParam{"drone", 4, 1, "mbr_tree"},
+                                         ReexecParam{"drone", 2, 2, "brute"},
+                                         ReexecParam{"viperx300", 2, 2, "grid"}),
+                         [](const testing::TestParamInfo<ReexecParam>& i) {
+                           return std::get<0>(i.param) + "_D" +
+                                  std::to_string(std::get<1>(i.param)) + "_N" +
+                                  std::to_string(std::get<2>(i.param)) + "_" + std::get<3>(i.param);
+                         });
+
 // A small Exploration Tree Memory ends the task memory_full in the model and in the software
 // planner alike, with the tree at exactly the capacity.
 TEST_F(SimTest, TreeCapacityEndsTheTaskMemoryFullInModelAndPlanner) {

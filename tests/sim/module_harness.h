@@ -153,8 +153,10 @@ class StubEngine : public sc_core::sc_module, public GridSearchIf {
 
   int begin_batches = 0, nearest_calls = 0, neighborhood_calls = 0;
   std::vector<int> inserted;
+  std::vector<std::int64_t> replayed;
 
   void begin_batch() override { ++begin_batches; }
+  void replay_batch(std::int64_t batch) override { replayed.push_back(batch); }
   int nearest(const Config&, std::int64_t, int* found) override {
     ++nearest_calls;
     if (!lookups_allowed) ADD_FAILURE() << "a nearest lookup reached the engine";

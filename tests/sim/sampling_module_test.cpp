@@ -38,7 +38,7 @@ std::vector<Batch> run_sampling(ModuleHarness& h, int batches) {
     for (int b = 0; b < batches; ++b) {
       Batch r;
       const std::int64_t t0 = h.now();
-      go.write({b});
+      go.write({b, {}});
       r.header = header.read();
       r.header_cycles = h.now() - t0;
       for (int i = 0; i < r.header.count; ++i) r.jobs.push_back(jobs.read());

@@ -66,16 +66,17 @@ const GridView& GridIndex::batch_view(std::int64_t batch) const {
   return views_[static_cast<std::size_t>(k)];
 }
 
+void GridIndex::replay_batch(std::int64_t batch) {
+  batch_view(batch);  // throws if the batch is not in flight
+  views_[static_cast<std::size_t>(batch - first_view_)] = grid_.view();
+}
+
 int GridIndex::nearest(const Config& q, PlanStats& stats) {
-  return views_.empty() ? nearest(q, grid_.view(), stats) : nearest(q, views_.back(), stats);
+  return nearest(q, grid_.view(), stats);
 }
 
 void GridIndex::near(const Config& q, double r, std::vector<int>& out, PlanStats& stats) {
-  if (views_.empty()) {
-    near(q, r, grid_.view(), out, stats);
-  } else {
-    near(q, r, views_.back(), out, stats);
-  }
+  near(q, r, grid_.view(), out, stats);
 }
 
 int GridIndex::nearest(const Config& q, const GridView& view, PlanStats& stats) {

@@ -16,8 +16,8 @@ class GridIndex : public NeighborIndex {
   GridIndex(const ExplorationTree& tree, const Robot& robot, const PlannerConfig& config);
 
   bool insert(int id, PlanStats& stats) override;
-  // Against the view of the latest batch begun (the software planner queries a batch right
-  // after it begins, before anything newer is inserted, so the view is the grid as it stands).
+  // Against the grid as it stands: the software planner queries a batch right after it begins,
+  // before anything newer is inserted, so that is the latest batch's view; or it replays one.
   int nearest(const Config& q, PlanStats& stats) override;
   void near(const Config& q, double r, std::vector<int>& out, PlanStats& stats) override;
   // The same for a given batch's view (the accelerator model, whose batches overlap).
@@ -30,6 +30,7 @@ class GridIndex : public NeighborIndex {
   // The view of batch `batch` (batches are numbered by begin_batch calls, from 0); only the
   // last speculation_depth batches are kept, the ones that can still be in flight.
   const GridView& batch_view(std::int64_t batch) const;
+  void replay_batch(std::int64_t batch) override;
   void finish(PlanStats& stats) const override;
 
   const MultiResGrid& grid() const { return grid_; }
