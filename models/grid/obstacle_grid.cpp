@@ -124,6 +124,8 @@ ObstacleGrid::ObstacleGrid(const std::vector<Obb>& obstacles, const ObstacleGrid
       return ok_;
     });
   }
+  lo_all_ = cell3(bounds_.min, cell_);
+  hi_all_ = cell3(bounds_.max, cell_);
   std::sort(occupied_.begin(), occupied_.end(), enumeration_order);
   occupied_.erase(std::unique(occupied_.begin(), occupied_.end()), occupied_.end());
 }
@@ -132,11 +134,10 @@ template <class F>
 void ObstacleGrid::for_each_cell_of(const Aabb& box, F&& f) const {
   if (occupied_.empty()) return;
   CellKey lo = cell3(box.min, cell_), hi = cell3(box.max, cell_);
-  const CellKey lo_all = cell3(bounds_.min, cell_), hi_all = cell3(bounds_.max, cell_);
   double count = 1;
   for (int i = 0; i < 3; ++i) {
-    lo[i] = std::max(lo[i], lo_all[i]);
-    hi[i] = std::min(hi[i], hi_all[i]);
+    lo[i] = std::max(lo[i], lo_all_[i]);
+    hi[i] = std::min(hi[i], hi_all_[i]);
     if (lo[i] > hi[i]) return;
     count *= static_cast<double>(hi[i]) - lo[i] + 1;
   }
@@ -160,10 +161,19 @@ void ObstacleGrid::cells_of(const Aabb& box, std::vector<CellKey>& out) const {
 
 std::int64_t ObstacleGrid::cells_of(const Obb& box, std::vector<CellKey>& out) const {
   std::int64_t examined = 0;
+  // An axis-aligned box (the drone's, always) is its own AABB: every cell of its AABB meets it,
+  // so the cell test would keep them all (its slack covers the floors' rounding).
+  if (!obb_test_ || box.rotation == Mat3::Identity()) {
+    for_each_cell_of(box.aabb(), [&](const CellKey& c) {
+      ++examined;
+      out.push_back(c);
+    });
+    return examined;
+  }
   const ObbCellTest test(box, cell_);
   for_each_cell_of(box.aabb(), [&](const CellKey& c) {
     ++examined;
-    if (!obb_test_ || test.meets(c)) out.push_back(c);
+    if (test.meets(c)) out.push_back(c);
   });
   return examined;
 }

@@ -49,6 +49,7 @@ class ObstacleGrid {
   void for_each_cell_of(const Aabb& box, F&& f) const;
 
   Aabb bounds_;
+  CellKey lo_all_, hi_all_;        // bounds_'s cells
   std::vector<CellKey> occupied_;  // every cell holding an obstacle, z slowest, x fastest
   bool obb_test_;
   bool ok_ = true;

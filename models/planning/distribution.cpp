@@ -18,26 +18,52 @@ std::size_t rank(double p, std::size_t n) {
 
 }  // namespace
 
-void IntDistribution::add(std::int64_t value, std::int64_t times) {
-  if (times <= 0) return;
-  hist_[value] += times;
+void IntDistribution::add_slow(std::int64_t value, std::int64_t times) {
+  if (value >= 0 && value < kDense) {
+    if (dense_.empty()) dense_.assign(kDense, 0);
+    dense_[static_cast<std::size_t>(value)] += times;
+  } else {
+    sparse_[value] += times;
+  }
   count_ += times;
   sum_ += value * times;
 }
 
+template <class F>
+void IntDistribution::for_each(F&& f) const {
+  auto s = sparse_.begin();
+  for (; s != sparse_.end() && s->first < 0; ++s) f(s->first, s->second);
+  for (std::size_t v = 0; v < dense_.size(); ++v)
+    if (dense_[v] > 0) f(static_cast<std::int64_t>(v), dense_[v]);
+  for (; s != sparse_.end(); ++s) f(s->first, s->second);
+}
+
 void IntDistribution::merge(const IntDistribution& other) {
-  for (const auto& [v, n] : other.hist_) add(v, n);
+  other.for_each([this](std::int64_t v, std::int64_t n) { add(v, n); });
+}
+
+std::int64_t IntDistribution::max() const {
+  std::int64_t m = 0;
+  bool any = false;
+  for_each([&](std::int64_t v, std::int64_t) {
+    m = v;
+    any = true;
+  });
+  return any ? m : 0;
 }
 
 std::int64_t IntDistribution::quantile(double p) const {
   if (count_ == 0) return 0;
   const auto target = static_cast<std::int64_t>(rank(p, static_cast<std::size_t>(count_)));
-  std::int64_t seen = 0;
-  for (const auto& [v, n] : hist_) {
+  std::int64_t seen = 0, found = 0;
+  bool done = false;
+  for_each([&](std::int64_t v, std::int64_t n) {
+    if (done) return;
     seen += n;
-    if (seen > target) return v;
-  }
-  return hist_.rbegin()->first;
+    found = v;
+    done = seen > target;
+  });
+  return found;
 }
 
 nlohmann::ordered_json IntDistribution::summary() const {

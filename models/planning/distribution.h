@@ -13,19 +13,36 @@ namespace scalempa {
 
 class IntDistribution {
  public:
-  void add(std::int64_t value, std::int64_t times = 1);
+  // Inline: the planners add a small count per lookup, millions of times a run.
+  void add(std::int64_t value, std::int64_t times = 1) {
+    if (times <= 0) return;
+    if (value >= 0 && value < kDense && !dense_.empty()) {
+      dense_[static_cast<std::size_t>(value)] += times;
+      count_ += times;
+      sum_ += value * times;
+      return;
+    }
+    add_slow(value, times);
+  }
   void merge(const IntDistribution& other);
   std::int64_t count() const { return count_; }
   double mean() const {
     return count_ ? static_cast<double>(sum_) / static_cast<double>(count_) : 0.0;
   }
-  std::int64_t max() const { return hist_.empty() ? 0 : hist_.rbegin()->first; }
+  std::int64_t max() const;
   // Nearest-rank quantile, p in (0, 1]; 0 when empty.
   std::int64_t quantile(double p) const;
   nlohmann::ordered_json summary() const;  // count, mean, p50, p90, p99, max
 
  private:
-  std::map<std::int64_t, std::int64_t> hist_;
+  // Counts of 0 .. kDense - 1 in an array (the planner adds small counts per lookup, millions of
+  // times a run), the rest in a map.
+  static constexpr std::int64_t kDense = 64;
+  void add_slow(std::int64_t value, std::int64_t times);
+  template <class F>
+  void for_each(F&& f) const;  // f(value, times), values increasing
+  std::vector<std::int64_t> dense_;
+  std::map<std::int64_t, std::int64_t> sparse_;
   std::int64_t count_ = 0;
   std::int64_t sum_ = 0;
 };

@@ -47,10 +47,43 @@ class Lfsr16 {
   constexpr void advance(std::uint32_t n) {
     for (std::uint32_t i = 0; i < n; ++i) step();
   }
+  // The same n clocks through a precomputed leap (see Lfsr16Leap).
+  template <class Leap>
+  void leap(const Leap& l) {
+    state_ = l.apply(state_);
+  }
 
  private:
   std::uint16_t state_;
   std::uint16_t taps_;
+};
+
+// n clocks of a register with given taps at once, for the software stream's speed: the Galois
+// step is linear over GF(2), so n steps send each state bit to a fixed word, and the state after
+// n steps is the XOR of its bits' images, kept as two byte tables (two lookups instead of n
+// branchy steps). Exactly Lfsr16::advance(n) (tests/models/lfsr_test.cpp).
+class Lfsr16Leap {
+ public:
+  Lfsr16Leap(std::uint16_t taps, std::uint32_t n) {
+    std::array<std::uint16_t, 16> image{};
+    for (int b = 0; b < 16; ++b) {
+      Lfsr16 r(static_cast<std::uint16_t>(1u << b), taps);
+      r.advance(n);
+      image[static_cast<std::size_t>(b)] = r.state();
+    }
+    lo_[0] = hi_[0] = 0;
+    for (unsigned v = 1; v < 256; ++v) {
+      const unsigned low = static_cast<unsigned>(__builtin_ctz(v));
+      lo_[v] = static_cast<std::uint16_t>(lo_[v & (v - 1)] ^ image[low]);
+      hi_[v] = static_cast<std::uint16_t>(hi_[v & (v - 1)] ^ image[low + 8]);
+    }
+  }
+  std::uint16_t apply(std::uint16_t state) const {
+    return static_cast<std::uint16_t>(lo_[state & 0xffu] ^ hi_[state >> 8]);
+  }
+
+ private:
+  std::array<std::uint16_t, 256> lo_, hi_;
 };
 
 }  // namespace scalempa

@@ -30,6 +30,8 @@ LfsrSampleStream::LfsrSampleStream(const Config& lower, const Config& upper, con
     }
     lanes_.push_back(std::move(lane));
   }
+  const std::uint32_t leap = kStepsPerSample * static_cast<std::uint32_t>(lanes);
+  for (const Lfsr16& reg : lanes_.front()) leaps_.emplace_back(reg.taps(), leap);
 }
 
 Config LfsrSampleStream::next() {
@@ -43,8 +45,7 @@ Config LfsrSampleStream::next() {
     q[i] = lower_[i] + (upper_[i] - lower_[i]) * (w * 0x1.0p-16);
   }
   // Every register leaps to this lane's next sample, whichever branch was taken.
-  const std::uint32_t leap = kStepsPerSample * static_cast<std::uint32_t>(lanes_.size());
-  for (Lfsr16& reg : lane) reg.advance(leap);
+  for (std::size_t r = 0; r < lane.size(); ++r) lane[r].leap(leaps_[r]);
   return to_goal ? goal_ : q;
 }
 

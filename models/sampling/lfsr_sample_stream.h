@@ -43,6 +43,7 @@ class LfsrSampleStream {
   Config lower_, upper_, goal_;
   std::uint32_t goal_threshold_;  // words below it take the goal
   std::vector<std::vector<Lfsr16>> lanes_;
+  std::vector<Lfsr16Leap> leaps_;  // register r's leap of kStepsPerSample x lanes steps
   std::uint64_t drawn_ = 0;
 };
 

@@ -53,6 +53,21 @@ TEST(Lfsr16, StepIsTheGaloisShiftWithTheTapMask) {
   EXPECT_EQ(a.state(), b.state());
 }
 
+// The stream's leap tables are the n-step register exactly, for every tap mask and state.
+TEST(Lfsr16, LeapEqualsStepping) {
+  for (std::uint16_t taps : Lfsr16::kMaximalTaps) {
+    for (std::uint32_t n : {1u, 16u, 32u, 48u, 128u}) {
+      const Lfsr16Leap leap(taps, n);
+      for (std::uint32_t s = 1; s <= 0xFFFF; s += 7) {
+        Lfsr16 stepped(static_cast<std::uint16_t>(s), taps), leapt = stepped;
+        stepped.advance(n);
+        leapt.leap(leap);
+        ASSERT_EQ(leapt.state(), stepped.state()) << "taps " << taps << " n " << n << " s " << s;
+      }
+    }
+  }
+}
+
 TEST(Lfsr16, SeedsAreNeverZero) {
   EXPECT_EQ(Lfsr16::seed_from(0), 1);
   EXPECT_EQ(Lfsr16::seed_from(65534), 65535);

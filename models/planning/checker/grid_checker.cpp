@@ -3,13 +3,18 @@
 #include <algorithm>
 
 namespace scalempa {
+namespace {
+
+constexpr std::size_t kCachedReads = 256;  // a power of two
+
+}  // namespace
 
 GridChecker::GridChecker(const Robot& robot, const std::vector<Obb>& obstacles,
                          const PlannerConfig& config)
-    : CollisionChecker(robot, obstacles, config.resolution(), config.swept_margin,
-                       config.datapath),
+    : CollisionChecker(robot, obstacles, config.resolution(), config.swept_margin, config.datapath),
       grid_(obstacles, config.obstacle_grid,
             obstacle_cell_side(robot, obstacles, config.obstacle_grid), config.features.hashing),
+      reads_(kCachedReads),
       seen_(obstacles.size(), 0) {
   if (config.obstacle_grid.aabb_test)
     for (const Obb& o : obstacles) boxes_.push_back(o.aabb());
@@ -27,17 +32,30 @@ std::int64_t keep_aabb_meeting(const std::vector<Aabb>& obstacle_boxes, const Aa
   return tested;
 }
 
+const GridChecker::CachedRead& GridChecker::read(const CellKey& cell) {
+  const auto h = static_cast<std::uint32_t>(cell[0]) * 73856093u ^
+                 static_cast<std::uint32_t>(cell[1]) * 19349663u ^
+                 static_cast<std::uint32_t>(cell[2]) * 83492791u;
+  CachedRead& r = reads_[h & (kCachedReads - 1)];
+  if (!r.valid || !(r.cell == cell)) {
+    r.ids.clear();
+    r.access = grid_.read(cell, r.ids);
+    r.cell = cell;
+    r.valid = true;
+  }
+  return r;
+}
+
 void GridChecker::candidates(const Obb& box, std::vector<int>& out, PlanStats& stats) {
   ++stamp_;
   const std::size_t first = out.size();
   cells_.clear();
   grid_.cells_of(box, cells_);
   for (const CellKey& c : cells_) {
-    ids_.clear();
-    const CellAccess a = grid_.read(c, ids_);
-    stats.obstacle_probe_depth.add(a.cost.probes);
-    stats.linked_hops += a.cost.hops;
-    for (std::uint32_t id : ids_) {
+    const CachedRead& r = read(c);
+    stats.obstacle_probe_depth.add(r.access.cost.probes);
+    stats.linked_hops += r.access.cost.hops;
+    for (std::uint32_t id : r.ids) {
       if (seen_[id] == stamp_) continue;  // the obstacle collector merges repeated IDs
       seen_[id] = stamp_;
       out.push_back(static_cast<int>(id));

@@ -24,9 +24,20 @@ class GridChecker : public CollisionChecker {
   void candidates(const Obb& box, std::vector<int>& out, PlanStats& stats) override;
 
  private:
+  // A cell's read as the grid gave it. The grid never changes during a task, so recent reads
+  // are kept, direct-mapped by cell, to spare the host the hash probes of a cell the last check
+  // points read (a motion's check points mostly share cells); the probes are counted all the same.
+  struct CachedRead {
+    CellKey cell;
+    CellAccess access;
+    std::vector<std::uint32_t> ids;
+    bool valid = false;
+  };
+  const CachedRead& read(const CellKey& cell);
+
   ObstacleGrid grid_;
   std::vector<CellKey> cells_;
-  std::vector<std::uint32_t> ids_;
+  std::vector<CachedRead> reads_;
   std::vector<std::uint32_t> seen_;  // per obstacle: the query stamp that last collected it
   std::uint32_t stamp_ = 0;
   std::vector<Aabb> boxes_;  // the obstacles' AABBs, with ObstacleGridConfig::aabb_test
