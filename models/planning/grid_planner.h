@@ -9,5 +9,7 @@
 namespace scalempa {
 
 std::unique_ptr<Planner> make_grid_planner(const PlannerConfig& config, const Robot& robot);
+// The same, one sample at a time on the whole tree (grid_serial_planner.cpp).
+std::unique_ptr<Planner> make_grid_serial_planner(const PlannerConfig& config, const Robot& robot);
 
 }  // namespace scalempa

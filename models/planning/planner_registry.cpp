@@ -35,6 +35,7 @@ const std::map<std::string, Factory>& registry() {
       {"tree", sequential_rrt<KdTreeIndex, RtreeChecker>},
       {"ompl", make_ompl_planner},
       {"grid", make_grid_planner},
+      {"grid-serial", make_grid_serial_planner},
   };
   return planners;
 }

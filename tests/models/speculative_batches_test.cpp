@@ -147,6 +147,39 @@ TEST(SpeculativeBatches, ReexecutionWithExactSearchPlansTheBarrierPlan) {
   }
 }
 
+// grid-serial, the grid planner in its CPU form, is the grid planner with one sample per batch
+// and depth 1, whatever the config's batches; with exact (brute) neighbour search it plans the
+// tree planner's very tree: the same sample stream, and the obstacle grid only filters.
+TEST(GridSerialPlanner, IsTheGridPlannerOneSampleAtATimeOnTheWholeTree) {
+  const grid_planner_test::Bench& b = grid_planner_test::setup("drone");
+  PlannerConfig batched = b.config;
+  batched.samples_per_batch = 2;
+  batched.speculation_depth = 2;
+  PlannerConfig serial = batched;
+  serial.features.parallel_batches = false;
+  serial.speculation_depth = 1;
+  PlannerConfig brute = batched;
+  brute.features.grid_neighbor_search = false;
+  const auto grid_serial = make_planner("grid-serial", batched, b.robot);
+  const auto grid_one = make_planner("grid", serial, b.robot);
+  const auto grid_two = make_planner("grid", batched, b.robot);
+  const auto serial_brute = make_planner("grid-serial", brute, b.robot);
+  const auto tree = make_planner("tree", b.config, b.robot);
+  int differ = 0;
+  for (const Task& t : b.tasks.tasks) {
+    const PlanResult a = grid_serial->plan(t, {}), c = grid_one->plan(t, {});
+    EXPECT_EQ(a.tree_q, c.tree_q);
+    EXPECT_EQ(a.path_cost, c.path_cost);
+    EXPECT_EQ(a.stats.batches, a.iterations);  // one sample per batch
+    differ += grid_two->plan(t, {}).tree_q != a.tree_q;
+    const PlanResult d = serial_brute->plan(t, {}), e = tree->plan(t, {});
+    EXPECT_EQ(d.tree_q, e.tree_q);
+    EXPECT_EQ(d.tree_parent, e.tree_parent);
+    EXPECT_EQ(d.path_cost, e.path_cost);
+  }
+  EXPECT_GT(differ, 0);
+}
+
 // At most tree_capacity nodes: the task ends memory_full with the tree full, and a task solved
 // before that keeps its solution.
 TEST(TreeCapacity, AFullTreeEndsTheTaskMemoryFull) {

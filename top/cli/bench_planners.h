@@ -80,6 +80,9 @@ struct GridComparison {
   int path_cost_tasks = 0;                 // the tasks both solved
 };
 GridComparison compare_grid(const Totals& grid, const Totals& base, int dof);
+// The grid planner the report compares with the others: grid-serial when it runs (the CPU's
+// form of the algorithm), else grid.
+std::string grid_subject(const std::vector<std::string>& planners);
 
 // Every planner's totals on one setting.
 struct SettingResult {

@@ -141,6 +141,10 @@ Json comparison_json(const GridComparison& c) {
 
 }  // namespace
 
+std::string grid_subject(const std::vector<std::string>& planners) {
+  return index_of(planners, "grid-serial") >= 0 ? "grid-serial" : "grid";
+}
+
 GridComparison compare_grid(const Totals& grid, const Totals& base, int dof) {
   GridComparison c;
   const double wi_grid = grid.per_iteration(grid.work(dof));
@@ -216,7 +220,8 @@ std::string fmt_ms(double ms) {
 std::string markdown(const std::vector<SettingResult>& results,
                      const std::vector<std::string>& planners, int tasks, std::int64_t seed,
                      const std::string& host, const std::string& build) {
-  const int grid = index_of(planners, "grid");
+  const std::string subject = grid_subject(planners);
+  const int grid = index_of(planners, subject);
   const int multiplies = sat_full_op_count().multiplies;
   std::ostringstream o;
   o << "## CPU planner comparison (scalempa bench-planners)\n\n";
@@ -226,7 +231,10 @@ std::string markdown(const std::vector<SettingResult>& results,
     << "; planner parameters from configs/<robot>.yaml (stride 2 for the drone, 0.1 for the "
        "arms). Planners: tree = sequential RRT* with a KD-tree nearest-neighbour search and an "
        "R-tree collision broad phase; tree-brute = the same with linear scans; grid = the "
-       "ScaleMPA algorithm (multi-resolution hash grids, batches); ompl = OMPL's RRTstar.\n\n";
+       "ScaleMPA algorithm (multi-resolution hash grids, obstacle hash grid, batches and "
+       "speculation as the accelerator plans); grid-serial = the same grids one sample at a time "
+       "on the whole tree (batch 1, depth 1: the algorithm as a single-threaded CPU runs it); "
+       "ompl = OMPL's RRTstar.\n\n";
   o << "Work = SAT tests x " << multiplies
     << " + distance evaluations x D, in multiplications: " << multiplies
     << " per full 15-axis OBB SAT test (sat_full_op_count().multiplies), D per distance in the "
@@ -244,10 +252,11 @@ std::string markdown(const std::vector<SettingResult>& results,
 
   o << "### Work and time\n\n";
   if (grid >= 0) {
-    o << "The last three columns compare the grid planner with the row's planner: work per "
-         "iteration reduction = 1 - (work / iteration)_grid / (work / iteration)_row; speed-up = "
-         "mean ms of the row's planner / mean ms of grid; path cost of grid = mean over the tasks "
-         "both solved of cost_grid / cost_row - 1 (the number of those tasks in brackets).\n\n";
+    o << "The last three columns compare " << subject
+      << " with the row's planner: work per iteration reduction = 1 - (work / iteration)_"
+      << subject << " / (work / iteration)_row; speed-up = mean ms of the row's planner / mean ms "
+      << "of " << subject << "; path cost = mean over the tasks both solved of cost_" << subject
+      << " / cost_row - 1 (the number of those tasks in brackets).\n\n";
   }
   std::vector<std::string> head = {"setting",
                                    "planner",
@@ -260,9 +269,9 @@ std::string markdown(const std::vector<SettingResult>& results,
                                    "mean ms",
                                    "mean path cost"};
   if (grid >= 0) {
-    head.push_back("grid: work / iteration reduction");
-    head.push_back("grid: speed-up");
-    head.push_back("grid: path cost");
+    head.push_back(subject + ": work / iteration reduction");
+    head.push_back(subject + ": speed-up");
+    head.push_back(subject + ": path cost");
   }
   const auto header = [&o](const std::vector<std::string>& h, std::size_t text_columns) {
     o << "|";
@@ -304,7 +313,8 @@ std::string markdown(const std::vector<SettingResult>& results,
 
   if (grid < 0) return o.str();
   o << "\n### Grid lookup quality\n\n";
-  o << "The grid planner's lookups, merged over the tasks as in scalempa plan's report (its "
+  o << "The lookups of " << subject
+    << ", merged over the tasks as in scalempa plan's report (its "
        "stats block). NN hit rate: nearest queries whose (clamped) cell held nodes "
        "(grid_hit_rate). Visited cells: node-grid cells looked up per nearest query. SAT "
        "candidates: obstacles tested per robot OBB per check point (sat_candidates_per_obb). "
@@ -357,7 +367,8 @@ Json results_json(const std::vector<SettingResult>& results,
   root["sat_multiplies"] = sat_full_op_count().multiplies;
   root["total_wall_s"] = total_s;
   const int tree = index_of(planners, "tree");
-  const int grid = index_of(planners, "grid");
+  const int grid = index_of(planners, grid_subject(planners));
+  root["grid_subject"] = grid_subject(planners);
   Json settings = Json::array();
   for (const SettingResult& r : results) {
     Json s = {{"name", r.setting.name()},

@@ -84,23 +84,23 @@ struct Outcome {
 // Only the nn_* counts are kept; a task planned differently from the timed pass is counted in
 // nn_check_plan_differs and named on stderr.
 void nn_check_pass(Totals& t, const std::vector<Outcome>& timed, const RunConfig& config,
-                   const Workload& workload, const std::string& tag) {
+                   const Workload& workload, const std::string& tag, const std::string& name) {
   PlanOptions options;
   options.nn_check = true;
-  auto planner = make_planner("grid", config.planner, workload.robot);
+  auto planner = make_planner(name, config.planner, workload.robot);
   const auto p0 = Clock::now();
   for (std::size_t i = 0; i < workload.tasks.tasks.size(); ++i) {
     const PlanResult r = planner->plan(workload.tasks.tasks[i], options);
     t.nn_check_stats.merge(r.stats);
     if (!(Outcome::of(r) == timed[i])) {
       ++t.nn_check_plan_differs;
-      std::cerr << tag << ": grid: task " << r.task_id
+      std::cerr << tag << ": " << name << ": task " << r.task_id
                 << " planned differently with the nearest-neighbour check\n";
     }
   }
   t.nn_check_ran = true;
   const double elapsed = std::chrono::duration<double>(Clock::now() - p0).count();
-  std::cerr << tag << ": grid: nearest-neighbour check of " << t.nn_check_stats.nn_checked
+  std::cerr << tag << ": " << name << ": nearest-neighbour check of " << t.nn_check_stats.nn_checked
             << " queries (" << fixed(elapsed, 1) << " s)\n";
 }
 
@@ -136,6 +136,7 @@ SettingResult run_setting(const Setting& setting, const std::vector<std::string>
             << " ms\n";
 
   const PlanOptions options;
+  const std::string subject = grid_subject(planners);
   for (const std::string& name : planners) {
     auto planner = make_planner(name, config.planner, workload.robot);
     Totals t;
@@ -162,13 +163,13 @@ SettingResult run_setting(const Setting& setting, const std::vector<std::string>
                             {"wall_ms", r.wall_ms},
                             {"sat_tests", r.stats.sat_tests},
                             {"distance_evals", r.stats.distance_evals}});
-      if (name == "grid") timed.push_back(Outcome::of(r));
+      if (name == subject) timed.push_back(Outcome::of(r));
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - p0).count();
     std::cerr << tag << ": " << name << ": " << t.successes << "/" << t.tasks << " solved, mean "
               << fmt_ms(t.mean_ms()) << " ms/task, " << t.sat_tests << " SAT tests, "
               << t.distance_evals << " distance evals (" << fixed(elapsed, 1) << " s)\n";
-    if (name == "grid") nn_check_pass(t, timed, config, workload, tag);
+    if (name == subject) nn_check_pass(t, timed, config, workload, tag, name);
     out.planners.push_back(std::move(t));
   }
   return out;

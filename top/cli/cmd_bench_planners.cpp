@@ -1,4 +1,4 @@
-// scalempa bench-planners [--tasks N] [--seed S] [--planners tree,tree-brute,grid,ompl]
+// scalempa bench-planners [--tasks N] [--seed S] [--planners tree,tree-brute,grid-serial,grid,ompl]
 //                         [--settings all|drone|arms|ROBOT] [--out FILE.md] [--json FILE]
 //
 // A benchmark, not a test: the paper's CPU comparison (Sec. V-C) of the software planners on the
@@ -36,7 +36,7 @@ int cmd_bench_planners(int argc, char** argv) {
   if (seed < 0 || seed > 9.0e15)
     throw InputError("--seed " + args.get("--seed") + ": expected 0 to 9e15");
   const std::vector<std::string> planners =
-      parse_planners(args.get("--planners", "tree,grid,ompl"));
+      parse_planners(args.get("--planners", "tree,grid-serial,grid,ompl"));
   const std::vector<Setting> settings = standard_settings(args.get("--settings", "all"));
 
   const std::string host = host_cpu() + ", nproc " + std::to_string(host_threads());

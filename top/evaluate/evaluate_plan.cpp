@@ -72,8 +72,9 @@ Study single_key(const std::string& key, const std::vector<std::string>& values)
 
 const std::vector<std::string>& evaluation_part_names() {
   static const std::vector<std::string> names = {
-      "accelerator", "moped",    "racod",    "cpu-tree",        "cpu-tree-brute", "cpu-grid",
-      "cpu-ompl",    "ablation", "multires", "dse-parallelism", "dse-memory",     "dse-levels"};
+      "accelerator",     "moped",           "racod",     "cpu-tree", "cpu-tree-brute",
+      "cpu-grid",        "cpu-grid-serial", "cpu-ompl",  "ablation", "multires",
+      "dse-parallelism", "dse-memory",      "dse-levels"};
   return names;
 }
 

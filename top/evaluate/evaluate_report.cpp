@@ -191,13 +191,18 @@ void compare_hardware(const Json& e, Comparison& c) {
 void compare_cpu(const Json& e, Comparison& c) {
   const Json& cpu = e["cpu"];
   auto planner_is = [](const char* p) { return [p](const Json& r) { return r["planner"] == p; }; };
+  // The CPU grid planner is grid-serial when it ran (the algorithm as a CPU runs it, one sample
+  // at a time), else the accelerator's batched grid.
+  bool serial = false;
+  for (const Json& r : cpu) serial = serial || r["planner"] == "grid-serial";
+  const char* cpu_grid = serial ? "grid-serial" : "grid";
   const auto tree = by_setting(cpu, "wall_ms_mean", planner_is("tree"));
-  const auto grid = by_setting(cpu, "wall_ms_mean", planner_is("grid"));
+  const auto grid = by_setting(cpu, "wall_ms_mean", planner_is(cpu_grid));
   const auto brute = by_setting(cpu, "wall_ms_mean", planner_is("tree-brute"));
   const auto tree_work = by_setting(cpu, "work_per_iteration", planner_is("tree"));
-  const auto grid_work = by_setting(cpu, "work_per_iteration", planner_is("grid"));
+  const auto grid_work = by_setting(cpu, "work_per_iteration", planner_is(cpu_grid));
   const auto tree_cost = by_setting(cpu, "path_cost_mean", planner_is("tree"));
-  const auto grid_cost = by_setting(cpu, "path_cost_mean", planner_is("grid"));
+  const auto grid_cost = by_setting(cpu, "path_cost_mean", planner_is(cpu_grid));
   const auto acc = by_setting(e["accelerator"], "latency_ms_mean", any_row);
   std::vector<double> over_tree, grid_speedup, reduction, cost_change;
   for (const auto& [k, t] : tree) {
@@ -217,7 +222,7 @@ void compare_cpu(const Json& e, Comparison& c) {
           over_brute, Rule::kFactor2,
           "the paper's CPU range again; `tree-brute` scans the whole tree, as RTRBench's does");
   c.range("cpu", "CPU grid RRT* speed-up over CPU tree RRT* (x)", 1.3, 11.3, grid_speedup,
-          Rule::kFactor2, "same host, same tasks");
+          Rule::kFactor2, std::string("same host, same tasks; grid: `") + cpu_grid + "`");
   c.range("cpu", "grid work reduction per iteration vs tree (%)", 97.22, 99.44, reduction,
           Rule::kShare,
           "work: SAT-test multiplies and D per distance evaluation (bench-planners' measure)");
