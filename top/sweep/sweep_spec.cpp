@@ -1,5 +1,6 @@
 #include "top/sweep/sweep_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "models/config/yaml_loader.h"
+#include "models/planning/planner.h"
 #include "models/util/input_error.h"
 
 namespace scalempa {
@@ -44,9 +46,13 @@ void check(const SweepSpec& spec, const Where& where) {
     fail(where, "command", "'" + spec.command + "': expected run or plan");
   if (!spec.planner.empty()) {
     if (spec.command != "plan") fail(where, "planner", "only with command: plan");
-    static const std::set<std::string> planners = {"tree", "tree-brute", "grid", "ompl"};
-    if (!planners.count(spec.planner))
-      fail(where, "planner", "'" + spec.planner + "': expected tree, tree-brute, grid or ompl");
+    // The registry's names, so a new planner is sweepable without an edit here.
+    const std::vector<std::string> planners = planner_names();
+    if (std::find(planners.begin(), planners.end(), spec.planner) == planners.end()) {
+      std::string known;
+      for (const std::string& n : planners) known += (known.empty() ? "" : ", ") + n;
+      fail(where, "planner", "'" + spec.planner + "': expected one of " + known);
+    }
   }
   if (!spec.tasks.empty() && !readable_file(spec.tasks))
     fail(where, "tasks", "cannot read task file '" + spec.tasks + "'");
