@@ -1,5 +1,6 @@
 #include "models/fixed/fixed_sat.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -22,26 +23,33 @@ Raw dot(const Raw* a, const FixedFormat& fa, const Raw* b, const FixedFormat& fb
 
 }  // namespace
 
-FixedSat::FixedSat(int bits, double coordinate_range, double max_half_extent)
+FixedSat::FixedSat(int bits, double coordinate_range, double max_half_extent, Margin rule)
     : center_(FixedFormat::for_range(bits, coordinate_range)),
       unit_(FixedFormat::for_range(bits, 1.5)),
       length_(FixedFormat::for_range(bits, 12 * max_half_extent + 4 * center_.ulp())),
       coordinate_range_(coordinate_range),
-      max_half_extent_(max_half_extent) {
+      max_half_extent_(max_half_extent),
+      rule_(rule) {
   if (!(coordinate_range > 0) || !(max_half_extent > 0))
     throw std::invalid_argument("FixedSat: the coordinate range and half extent must be positive");
+  // The worst case over all pairs: |d_k| after the world-axis step is at most both boxes'
+  // rounded-up half extents summed (6 H + 6 p), the step's allowance for d_k's rounding (at most
+  // c + 1.5 p) and that rounding (c + p / 2).
+  const double H = max_half_extent, p = length_.ulp(), c = center_.ulp();
+  margin_ = length_.to_raw(margin_bound(6 * H + 2 * c + 8 * p, H), Rounding::kUp);
+}
+
+double FixedSat::margin_bound(double dk, double H) const {
   // Worst-case rounding errors (absolute), each derived from the input errors and the number of
-  // roundings; H the largest half extent, u, p, c the unit, length and centre ulps.
-  const double H = max_half_extent, u = unit_.ulp(), p = length_.ulp(), c = center_.ulp();
+  // roundings; dk bounds every |d_k| (d = cb - ca, rounded or not), H every half extent of the
+  // two boxes; u, p, c the unit, length and centre ulps.
+  const double u = unit_.ulp(), p = length_.ulp(), c = center_.ulp();
   const double s3 = std::sqrt(3.0);
   // An entry of R = A^T B: each input entry off by u / 2, a column sums to at most sqrt(3) in
   // magnitude, one rounding.
   const double eR = s3 * u + 0.75 * u * u + 0.5 * u;
   // A coordinate of d = cb - ca: two centres off by c / 2, one rounding into the length word.
   const double ed = c + 0.5 * p;
-  // |d_k| after the world-axis step: both boxes' rounded-up half extents summed (6 H + 6 p),
-  // the step's allowance for d_k's rounding (at most c + 1.5 p) and that rounding (c + p / 2).
-  const double dk = 6 * H + 2 * c + 8 * p;
   // t = A^T d: its entries off by sqrt(3) ed + (u / 2) sum |d| + 3 (u / 2) ed, one rounding.
   const double et = s3 * ed + 1.5 * u * dk + 1.5 * u * ed + 0.5 * p;
   // A radius sum_j e_j |R_ij| (e rounded up by at most p), one rounding.
@@ -50,7 +58,7 @@ FixedSat::FixedSat(int bits, double coordinate_range, double max_half_extent)
   const double face_b = 3 * dk * eR + s3 * et + 3 * et * eR + 0.5 * p + er + p;
   const double tmax = s3 * dk;
   const double edge = 2 * (tmax * eR + et + et * eR) + 0.5 * p + 4 * (H * eR + p + p * eR) + p;
-  margin_ = length_.to_raw(std::max({face_a, face_b, edge}), Rounding::kUp);
+  return std::max({face_a, face_b, edge});
 }
 
 bool FixedSat::in_range(const Obb& box) const {
@@ -79,6 +87,22 @@ bool FixedSat::overlap(const Obb& a, const Obb& b) const {
   const Raw dk_error = length_.to_raw(center_.ulp() + 0.5 * length_.ulp(), Rounding::kUp);
   for (int k = 0; k < 3; ++k)
     if (std::llabs(d[k]) - dk_error > reach) return false;
+  // The margin: the worst case of the formats, or (kPerPair) the same bound for this pair's own
+  // |d_k| (its largest rounded |d_k| plus d_k's rounding bounds the true and the rounded value)
+  // and its own largest rounded-up half extent. The bound is affine in both, so the hardware
+  // evaluates it with a few constant multiplies; the double here is grown by 1e-9 for its own
+  // rounding before it is rounded up into the length word.
+  Raw margin = margin_;
+  if (rule_ == Margin::kPerPair) {
+    Raw dmax = 0, emax = 0;
+    for (int k = 0; k < 3; ++k) {
+      dmax = std::max(dmax, static_cast<Raw>(std::llabs(d[k])));
+      emax = std::max({emax, ea[k], eb[k]});
+    }
+    const double dk = length_.to_double(dmax) + center_.ulp() + 0.5 * length_.ulp();
+    margin = std::min(margin, length_.to_raw(margin_bound(dk, length_.to_double(emax)) * (1 + 1e-9),
+                                             Rounding::kUp));
+  }
 
   Raw33 R, AbsR;
   Raw3 t;
@@ -95,7 +119,7 @@ bool FixedSat::overlap(const Obb& a, const Obb& b) const {
     const Raw r[3] = {r0, r1, r2};
     return dot(e.data(), length_, r, unit_, 3, length_);
   };
-  auto separated = [&](Raw lhs, Raw rhs) { return std::llabs(lhs) > rhs + margin_; };
+  auto separated = [&](Raw lhs, Raw rhs) { return std::llabs(lhs) > rhs + margin; };
   for (int i = 0; i < 3; ++i)
     if (separated(t[i], ea[i] + radius(eb, AbsR[i][0], AbsR[i][1], AbsR[i][2]))) return false;
   for (int j = 0; j < 3; ++j) {

@@ -13,8 +13,10 @@
 // The test. First the world axes: if a coordinate of the centres' difference exceeds both
 // boxes' summed half extents (plus its rounding), the boxes are apart along it. Otherwise the
 // 15 axes of Ericson's formulation, each with both sides' worst-case rounding error added to
-// the radius side: `margin`, a bound derived in fixed_sat.cpp from the formats and the largest
-// half extent, never from the pair. So a "separated" answer holds for the unrounded boxes.
+// the radius side: a margin bound derived in fixed_sat.cpp from the formats and the magnitudes
+// involved. Margin::kPerPair (the datapath's) takes those magnitudes from the pair (its largest
+// |d_k| and half extent); kWorstCase from the ranges alone, the same for every pair. Either way
+// a "separated" answer holds for the unrounded boxes.
 #include "models/fixed/fixed_format.h"
 #include "models/geometry/obb.h"
 
@@ -24,7 +26,9 @@ class FixedSat {
  public:
   // `coordinate_range`: the largest |coordinate| of any box centre; `max_half_extent`: the
   // largest half extent of any box. std::invalid_argument if either is not positive.
-  FixedSat(int bits, double coordinate_range, double max_half_extent);
+  enum class Margin { kPerPair, kWorstCase };
+  FixedSat(int bits, double coordinate_range, double max_half_extent,
+           Margin rule = Margin::kPerPair);
 
   // False only if the boxes surely do not overlap. std::invalid_argument for a box outside the
   // ranges given.
@@ -32,12 +36,17 @@ class FixedSat {
   bool in_range(const Obb& box) const;
 
   int bits() const { return center_.bits(); }
+  // The worst-case margin (a pair's own is at most this).
   double margin() const { return length_.to_double(margin_); }
 
  private:
+  // The rounding bound for pairs whose |d_k| are at most dk and half extents at most H.
+  double margin_bound(double dk, double H) const;
+
   FixedFormat center_, unit_, length_;
   double coordinate_range_, max_half_extent_;
-  std::int64_t margin_ = 0;  // in length_
+  Margin rule_;
+  std::int64_t margin_ = 0;  // in length_: the worst case
 };
 
 }  // namespace scalempa

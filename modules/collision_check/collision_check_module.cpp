@@ -60,7 +60,16 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
 }
 
 SatOpCount CollisionCheckModule::sat_cost() const {
-  return sat_formulation_op_count(ctx_.arch.collision_check.sat_formulation);
+  SatOpCount c = sat_formulation_op_count(ctx_.arch.collision_check.sat_formulation);
+  if (ctx_.arch.datapath.fixed()) {
+    // The per-pair rounding margin (models/fixed/fixed_sat.h): the largest |d_k| (2 compares)
+    // and half extent (5), then three affine bounds in the two (6 constant multiplies, 6
+    // additions, plus 2 for d_k's rounding allowance) and their maximum (2 compares). Ours.
+    c.multiplies += 6;
+    c.additions += 8;
+    c.comparisons += 9;
+  }
+  return c;
 }
 
 void CollisionCheckModule::gather(Point&, int) {

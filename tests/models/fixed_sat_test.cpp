@@ -1,8 +1,9 @@
 // The fixed-point datapath's SAT (models/fixed/fixed_sat.h) against the double-precision one
 // (models/geometry/sat.h): on random and near-touching OBB pairs, in a drone-sized and an
 // arm-sized workspace, it never calls a pair free that the double test calls colliding (one
-// million pairs at the paper's 16 bits, 200,000 at each other width), and it calls fewer free
-// pairs colliding the wider its words.
+// million pairs at the paper's 16 bits, 200,000 at each other width), with its per-pair margin
+// and with the worst-case one, and it calls fewer free pairs colliding the wider its words and
+// with the per-pair margin.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -75,19 +76,29 @@ struct Tally {
   std::int64_t pairs = 0, colliding = 0, false_free = 0, false_collide = 0;
 };
 
-Tally run(int bits, double range, double max_half, std::int64_t pairs, std::uint64_t seed) {
+// The same pairs through the datapath's per-pair margin and through the worst-case margin.
+struct Tallies {
+  Tally per_pair, worst_case;
+};
+
+Tallies run(int bits, double range, double max_half, std::int64_t pairs, std::uint64_t seed) {
   const FixedSat sat(bits, range, max_half);
+  const FixedSat worst(bits, range, max_half, FixedSat::Margin::kWorstCase);
   std::mt19937_64 rng(seed);
-  Tally t;
-  for (std::int64_t k = 0; k < pairs; ++k) {
-    const Obb a = random_box(rng, range, max_half);
-    Obb b = random_box(rng, range, max_half);
-    if (k % 2 == 1) b = near_touching(rng, a, b, range);
-    const bool exact = obb_overlap(a, b), fixed = sat.overlap(a, b);
+  Tallies t;
+  auto tally = [](Tally& t, bool exact, bool fixed) {
     ++t.pairs;
     t.colliding += exact ? 1 : 0;
     t.false_free += exact && !fixed ? 1 : 0;
     t.false_collide += !exact && fixed ? 1 : 0;
+  };
+  for (std::int64_t k = 0; k < pairs; ++k) {
+    const Obb a = random_box(rng, range, max_half);
+    Obb b = random_box(rng, range, max_half);
+    if (k % 2 == 1) b = near_touching(rng, a, b, range);
+    const bool exact = obb_overlap(a, b);
+    tally(t.per_pair, exact, sat.overlap(a, b));
+    tally(t.worst_case, exact, worst.overlap(a, b));
   }
   return t;
 }
@@ -104,17 +115,23 @@ TEST(FixedSat, NeverCallsACollidingPairFreeAndWiderWordsCallFewerFreePairsCollid
     for (const int bits : {12, 16, 20, 24, 32}) {
       SCOPED_TRACE(bits);
       const std::int64_t pairs = bits == 16 ? 500000 : 100000;  // both workspaces: 1 M at 16
-      const Tally t = run(bits, w.range, w.max_half, pairs, 11 + bits);
+      const Tallies both = run(bits, w.range, w.max_half, pairs, 11 + bits);
+      const Tally& t = both.per_pair;
       EXPECT_EQ(t.false_free, 0);
+      EXPECT_EQ(both.worst_case.false_free, 0);
       const double free = static_cast<double>(t.pairs - t.colliding);
       const double rate = static_cast<double>(t.false_collide) / free;
+      const double worst_rate = static_cast<double>(both.worst_case.false_collide) / free;
       std::printf(
-          "[fixed SAT] %-5s %2d bits: %lld pairs, %lld colliding, margin %.3g, free pairs "
-          "called colliding %.4f\n",
+          "[fixed SAT] %-5s %2d bits: %lld pairs, %lld colliding, worst-case margin %.3g, free "
+          "pairs called colliding %.4f (worst-case margin: %.4f)\n",
           w.name, bits, static_cast<long long>(t.pairs), static_cast<long long>(t.colliding),
-          FixedSat(bits, w.range, w.max_half).margin(), rate);
+          FixedSat(bits, w.range, w.max_half).margin(), rate, worst_rate);
       EXPECT_GT(t.colliding, pairs / 4);  // the near-touching half collides about half the time
       EXPECT_LE(rate, previous);
+      // A pair's own margin is never above the worst case, and below it where rounding shows.
+      EXPECT_LE(t.false_collide, both.worst_case.false_collide);
+      if (bits <= 20) EXPECT_LT(t.false_collide, both.worst_case.false_collide);
       previous = rate;
     }
     EXPECT_LT(previous, 1e-3);  // at 32 bits almost exact

@@ -394,7 +394,12 @@ TEST_F(PowerDesign, TheDatapathWordScalesArithmeticAndValueWordsNotAddresses) {
                    {"architecture.datapath.bits", std::to_string(bits)}});
   };
   const AreaResult w16 = area_of(fixed(16)), w32 = area_of(fixed(32)), w12 = area_of(fixed(12));
-  EXPECT_DOUBLE_EQ(w16.area_um2, area_of(baxter()).area_um2);  // float is charged as 16 bits
+  // float is charged as 16 bits; fixed adds only its SAT margin unit's adders and comparators
+  // (CollisionCheckModule::sat_cost), a few hundred um^2.
+  const AreaResult float16 = area_of(baxter());
+  EXPECT_GT(w16.area_um2, float16.area_um2);
+  EXPECT_LT(w16.area_um2, float16.area_um2 + 2000);
+  EXPECT_EQ(w16.multipliers, float16.multipliers);
   EXPECT_EQ(w32.word_bits, 32);
   EXPECT_EQ(w32.multipliers, w16.multipliers);
   EXPECT_EQ(w32.adders, w16.adders);
