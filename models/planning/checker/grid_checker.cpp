@@ -2,10 +2,12 @@
 
 #include <algorithm>
 
+#include "models/grid/cell_key.h"
+
 namespace scalempa {
 namespace {
 
-constexpr std::size_t kCachedReads = 256;  // a power of two
+constexpr std::size_t kCachedReads = 256;
 
 }  // namespace
 
@@ -33,10 +35,7 @@ std::int64_t keep_aabb_meeting(const std::vector<Aabb>& obstacle_boxes, const Aa
 }
 
 const GridChecker::CachedRead& GridChecker::read(const CellKey& cell) {
-  const auto h = static_cast<std::uint32_t>(cell[0]) * 73856093u ^
-                 static_cast<std::uint32_t>(cell[1]) * 19349663u ^
-                 static_cast<std::uint32_t>(cell[2]) * 83492791u;
-  CachedRead& r = reads_[h & (kCachedReads - 1)];
+  CachedRead& r = reads_[cell_hash(cell, kCachedReads)];
   if (!r.valid || !(r.cell == cell)) {
     r.ids.clear();
     r.access = grid_.read(cell, r.ids);
