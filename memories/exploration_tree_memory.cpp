@@ -14,7 +14,10 @@ void ExplorationTreeMemory::start_task(TaskContext& task) {
 }
 
 int ExplorationTreeMemory::node_bits(const ArchitectureConfig& arch) {
-  return (arch.max_dof + 1) * word_bits(arch) + 3 * kIdBits;
+  // A node: its configuration, its cost-to-come and its IDs. A fixed datapath holds the cost in
+  // two words (models/fixed/config_words.h: exact sums of edge words never saturate).
+  const int cost_words = arch.datapath.fixed() ? 2 : 1;
+  return (arch.max_dof + cost_words) * word_bits(arch) + 3 * kIdBits;
 }
 
 ModuleDesign ExplorationTreeMemory::inventory() const {

@@ -16,7 +16,7 @@ double CollisionChecker::motion_margin(const Robot& robot, const Config& a, cons
 
 bool CollisionChecker::config_free(const Config& q, PlanStats& stats, double margin) {
   ++stats.check_points;
-  robot_.link_obbs(q, links_);
+  datapath_.link_obbs(q, links_);
   for (Obb& link : links_) {
     link.half_extents.array() += margin;
     scratch_.clear();
@@ -33,10 +33,9 @@ bool CollisionChecker::config_free(const Config& q, PlanStats& stats, double mar
 bool CollisionChecker::motion_free(const Config& a, const Config& b, PlanStats& stats) {
   ++stats.motions_checked;
   const int q = check_points(a, b, resolution_);
-  const double margin = motion_margin(robot_, a, b, q, swept_margin_);
+  const double margin = datapath_.motion_margin(a, b, q, swept_margin_);
   for (int k = 1; k < q; ++k) {
-    const double s = static_cast<double>(k) / (q - 1);
-    if (!config_free(a + s * (b - a), stats, margin)) return false;
+    if (!config_free(datapath_.check_point(a, b, k, q), stats, margin)) return false;
   }
   return true;
 }

@@ -8,6 +8,7 @@
 #include "models/geometry/obb.h"
 #include "models/planning/obstacle_sat.h"
 #include "models/planning/plan_stats.h"
+#include "models/planning/robot_datapath.h"
 #include "models/robot/robot.h"
 
 namespace scalempa {
@@ -22,6 +23,7 @@ class CollisionChecker {
         obstacles_(obstacles),
         resolution_(resolution),
         swept_margin_(swept_margin),
+        datapath_(datapath, robot),
         sat_(datapath, robot, obstacles, resolution, swept_margin) {}
   virtual ~CollisionChecker() = default;
 
@@ -33,7 +35,8 @@ class CollisionChecker {
   // two check points (motion_margin), so the motion is free between the points too.
   bool motion_free(const Config& a, const Config& b, PlanStats& stats);
 
-  // The check points of a -> b are a + k/(q-1) (b - a), k = 1 .. q-1.
+  // The check points of a -> b are a + k/(q-1) (b - a), k = 1 .. q-1 (RobotDatapath::check_point:
+  // rounded to words in fixed mode). The margin here is double precision's.
   static int check_points(const Config& a, const Config& b, double resolution);
   static double motion_margin(const Robot& robot, const Config& a, const Config& b, int points,
                               bool swept);
@@ -55,6 +58,7 @@ class CollisionChecker {
   const std::vector<Obb>& obstacles_;
   double resolution_;
   bool swept_margin_;
+  RobotDatapath datapath_;
   ObstacleSat sat_;
   std::vector<Obb> links_;
   std::vector<int> scratch_;

@@ -16,17 +16,31 @@ namespace {
 // rewiring back and forth).
 constexpr double kCostEps = 1e-9;
 
+std::optional<ConfigWords> words_of(const PlannerConfig& config, const Robot& robot) {
+  if (!config.datapath.fixed()) return std::nullopt;
+  return ConfigWords(robot, config.datapath.bits);
+}
+
+Task task_on_words(Task task, const std::optional<ConfigWords>& words) {
+  if (words) {
+    task.start = words->round(task.start);
+    task.goal = words->round(task.goal);
+  }
+  return task;
+}
+
 }  // namespace
 
 RrtKernel::RrtKernel(const PlannerConfig& config, const Robot& robot, const Task& task,
                      int batch_size, PlanStats& stats)
     : config_(config),
       robot_(robot),
-      task_(task),
+      words_(words_of(config, robot)),
+      task_(task_on_words(task, words_)),
       batch_size_(batch_size),
       stats_(stats),
       stream_(
-          robot, task.goal, config.goal_bias,
+          robot, task_.goal, config.goal_bias,
           derive_seed(static_cast<std::uint64_t>(config.seed), static_cast<std::uint64_t>(task.id)),
           config.lfsr_sampler(), batch_size),
       origin_(robot.lower()),
@@ -34,7 +48,7 @@ RrtKernel::RrtKernel(const PlannerConfig& config, const Robot& robot, const Task
       depth_(std::max(1, config.speculation_depth)),
       reexecute_(config.reexecute_stale),
       capacity_(config.tree_capacity) {
-  tree_.add(task.start, -1, 0);
+  tree_.add(task_.start, -1, 0);
   if (config.time_limit_s > 0) {
     has_deadline_ = true;
     deadline_ = std::chrono::steady_clock::now() +
@@ -88,7 +102,7 @@ std::vector<Candidate> RrtKernel::draw_batch(int* drawn) {
   *drawn = 0;
   for (int i = 0; i < batch_size_ && stats_.iterations < config_.max_iterations; ++i) {
     Candidate c;
-    c.x_rand = stream_.next();
+    c.x_rand = on_words(stream_.next());
     ++stats_.iterations;
     ++*drawn;
     bool rejected = false;
@@ -115,7 +129,7 @@ std::vector<Candidate> RrtKernel::draw_batch(int* drawn) {
 
 void RrtKernel::steer(Candidate& c, int nearest) {
   c.nearest = nearest;
-  c.x_new = RrtStarPlanner::steer(tree_.q(nearest), c.x_rand, config_.stride);
+  c.x_new = on_words(RrtStarPlanner::steer(tree_.q(nearest), c.x_rand, config_.stride));
   if ((c.x_new - tree_.q(nearest)).norm() < 1e-12) c.alive = false;
 }
 
@@ -138,7 +152,7 @@ int RrtKernel::deduplicate_one(const std::vector<Candidate>& earlier, std::size_
 void RrtKernel::set_near(Candidate& c, std::vector<int> near) {
   c.near = std::move(near);
   c.near_distance.clear();
-  for (int k : c.near) c.near_distance.push_back((tree_.q(k) - c.x_new).norm());
+  for (int k : c.near) c.near_distance.push_back(edge(tree_.q(k), c.x_new));
 }
 
 bool RrtKernel::revalidate(std::vector<Candidate>& batch) {
@@ -191,7 +205,7 @@ std::vector<ParentOption> RrtKernel::parent_options(const Candidate& c) const {
     has_nearest |= c.near[k] == c.nearest;
   }
   if (!has_nearest)
-    order.emplace_back(tree_.cost(c.nearest) + (tree_.q(c.nearest) - c.x_new).norm(), c.nearest);
+    order.emplace_back(tree_.cost(c.nearest) + edge(tree_.q(c.nearest), c.x_new), c.nearest);
   std::sort(order.begin(), order.end());
   std::vector<ParentOption> options;
   for (const auto& [cost, id] : order) {
@@ -241,7 +255,7 @@ int RrtKernel::add_node(Candidate& c) {
   // An earlier commit of this batch may have rewired the parent's branch since choose_parent:
   // the cost is the parent's as it is now. (Bit-identical to c.cost when nothing changed: the
   // edge is computed as parent_options computed it.)
-  c.cost = tree_.cost(c.parent) + (tree_.q(c.parent) - c.x_new).norm();
+  c.cost = tree_.cost(c.parent) + edge(tree_.q(c.parent), c.x_new);
   c.node = tree_.add(c.x_new, c.parent, c.cost);
   return c.node;
 }
@@ -255,7 +269,7 @@ int RrtKernel::apply_rewires(Candidate& c) {
   }
   int updated = 0;
   for (int k : c.rewires) {
-    const double d = (tree_.q(k) - c.x_new).norm();
+    const double d = edge(tree_.q(k), c.x_new);
     if (rewired_.count(k) || tree_.is_ancestor(k, c.node) ||
         !(tree_.cost(c.node) + d < tree_.cost(k) - kCostEps)) {
       ++stats_.rewire_conflicts;
@@ -294,7 +308,7 @@ PlanResult RrtKernel::result(double wall_ms) const {
   int best = -1;
   double best_cost = 0;
   for (int g : goal_nodes_) {
-    const double cost = tree_.cost(g) + (tree_.q(g) - task_.goal).norm();
+    const double cost = tree_.cost(g) + edge(tree_.q(g), task_.goal);
     if (best < 0 || cost < best_cost) {
       best = g;
       best_cost = cost;

@@ -45,9 +45,11 @@
 #include <chrono>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <unordered_set>
 #include <vector>
 
+#include "models/fixed/config_words.h"
 #include "models/planning/exploration_tree.h"
 #include "models/planning/plan_stats.h"
 #include "models/planning/planner.h"
@@ -93,6 +95,8 @@ class RrtKernel {
             PlanStats& stats);
 
   const ExplorationTree& tree() const { return tree_; }
+  // The task as planned: with a fixed datapath its start and goal are rounded to configuration
+  // words (models/fixed/config_words.h), as every sample and x_new is.
   const Task& task() const { return task_; }
   int batch_size() const { return batch_size_; }
   int speculation_depth() const { return depth_; }
@@ -154,10 +158,16 @@ class RrtKernel {
 
  private:
   bool same_filter_cell(const Config& a, const Config& b) const;
+  // q as the datapath holds it (a word in fixed mode), and the edge length a cost adds.
+  Config on_words(const Config& q) const { return words_ ? words_->round(q) : q; }
+  double edge(const Config& a, const Config& b) const {
+    return words_ ? words_->edge(a, b) : (b - a).norm();
+  }
   std::int64_t samples_begun() const;
 
   PlannerConfig config_;
   const Robot& robot_;
+  std::optional<ConfigWords> words_;  // fixed datapath only
   Task task_;
   int batch_size_;
   PlanStats& stats_;

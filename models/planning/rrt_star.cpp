@@ -113,7 +113,7 @@ PlanResult RrtStarPlanner::plan(const Task& task, const PlanOptions& options) {
         break;
       }
       k.apply_rewires(c);
-      if (k.near_goal(c)) k.connect_goal(c, free(c.x_new, task.goal));
+      if (k.near_goal(c)) k.connect_goal(c, free(c.x_new, k.task().goal));
     }
     k.end_batch(b.drawn, b.sat_before, b.dist_before, options.record_batches);
     in_flight.pop_front();

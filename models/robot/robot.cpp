@@ -13,7 +13,9 @@ Vec3 vec3(const std::vector<double>& v) {
   return Vec3(v[0], v[1], v[2]);
 }
 
-Eigen::Isometry3d pose(const PoseSpec& p) {
+}  // namespace
+
+Eigen::Isometry3d spec_pose(const PoseSpec& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = vec3(p.xyz);
   // URDF rpy: fixed-axis X (roll), then Y (pitch), then Z (yaw): R = Rz(y) Ry(p) Rx(r).
@@ -24,8 +26,7 @@ Eigen::Isometry3d pose(const PoseSpec& p) {
   return t;
 }
 
-// The OBB around segment a-b, cross-section axes taken from `frame` so that it turns with the link.
-Obb segment_box(const Vec3& a, const Vec3& b, double radius, const Mat3& frame) {
+Obb link_box(const Vec3& a, const Vec3& b, double radius, const Mat3& frame) {
   Obb box;
   box.center = 0.5 * (a + b);
   const Vec3 d = b - a;
@@ -48,8 +49,6 @@ Obb segment_box(const Vec3& a, const Vec3& b, double radius, const Mat3& frame) 
   box.half_extents = Vec3(0.5 * length + radius, radius, radius);
   return box;
 }
-
-}  // namespace
 
 Robot Robot::from_spec(const RobotSpec& spec, double workspace_side) {
   Robot r;
@@ -118,7 +117,7 @@ std::vector<Eigen::Isometry3d> Robot::frames(const Config& q) const {
     return f;
   }
   const bool dh = spec_.convention == "dh";
-  Eigen::Isometry3d t = pose(spec_.base);
+  Eigen::Isometry3d t = spec_pose(spec_.base);
   f.push_back(t);
   for (int i = 0; i < dof(); ++i) {
     const JointSpec& j = spec_.joints[static_cast<std::size_t>(i)];
@@ -126,11 +125,11 @@ std::vector<Eigen::Isometry3d> Robot::frames(const Config& q) const {
       t = t * Eigen::AngleAxisd(q[i] + j.dh.theta_offset, Vec3::UnitZ()) *
           Eigen::Translation3d(j.dh.a, 0, j.dh.d) * Eigen::AngleAxisd(j.dh.alpha, Vec3::UnitX());
     } else {
-      t = t * pose(j.origin) * Eigen::AngleAxisd(q[i], vec3(j.axis).normalized());
+      t = t * spec_pose(j.origin) * Eigen::AngleAxisd(q[i], vec3(j.axis).normalized());
     }
     f.push_back(t);
   }
-  f.push_back(t * pose(spec_.tool));
+  f.push_back(t * spec_pose(spec_.tool));
   return f;
 }
 
@@ -162,7 +161,7 @@ void Robot::link_obbs(const Config& q, std::vector<Obb>& out) const {
     const LinkSpec& l = spec_.links[k];
     const auto& fa = f[static_cast<std::size_t>(l.from.frame)];
     const auto& fb = f[static_cast<std::size_t>(l.to.frame)];
-    out[k] = segment_box(fa * vec3(l.from.offset), fb * vec3(l.to.offset), l.radius, fa.linear());
+    out[k] = link_box(fa * vec3(l.from.offset), fb * vec3(l.to.offset), l.radius, fa.linear());
   }
 }
 

@@ -57,6 +57,13 @@ class Robot {
   std::vector<double> levers_;
 };
 
+// A pose of the robot description (URDF xyz and fixed-axis rpy) as a transform.
+Eigen::Isometry3d spec_pose(const PoseSpec& p);
+
+// The OBB of a link: the segment a-b grown by `radius` on every side, its cross-section axes
+// taken from `frame` (orthonormal), so that the box turns with the link.
+Obb link_box(const Vec3& a, const Vec3& b, double radius, const Mat3& frame);
+
 // True if any link OBB at q, grown by `margin` on every side, overlaps any obstacle (brute force
 // SAT; the reference check).
 bool config_in_collision(const Robot& robot, const Config& q, const std::vector<Obb>& obstacles,

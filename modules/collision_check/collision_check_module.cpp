@@ -16,7 +16,7 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
 
 CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildContext& ctx,
                                            GatherStages gather)
-    : CollisionCheckIf(name, ctx) {
+    : CollisionCheckIf(name, ctx), datapath_(ctx.planner.datapath, ctx.robot) {
   const FifoDepthsConfig& f = ctx.arch.fifos;
   points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points);
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
@@ -37,8 +37,8 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
   // configured formulation, the obstacle OBB into the SAT registers).
   const SatOpCount sat = sat_cost();
   OperationCounts point, link, test;
-  point.multiplies = kinematics_multiplies(ctx.robot);
-  point.additions = 0.75 * kinematics_multiplies(ctx.robot);
+  point.multiplies = fk_multiplies();
+  point.additions = fk_additions();
   link.register_bits_written = obb_bits(ctx_.arch);
   test.multiplies = sat.multiplies;
   test.additions = sat.additions;
@@ -80,6 +80,17 @@ int CollisionCheckModule::kinematics_multiplies(const Robot& robot) {
   return robot.is_drone() ? 0 : 36 * robot.dof() + 12 * robot.link_count();
 }
 
+int CollisionCheckModule::fk_multiplies() const {
+  const bool table = datapath_.kinematics() != nullptr && !ctx_.robot.is_drone();
+  return kinematics_multiplies(ctx_.robot) + (table ? 2 * ctx_.robot.dof() : 0);
+}
+
+int CollisionCheckModule::fk_additions() const {
+  const bool table = datapath_.kinematics() != nullptr && !ctx_.robot.is_drone();
+  return static_cast<int>(0.75 * kinematics_multiplies(ctx_.robot)) +
+         (table ? 4 * ctx_.robot.dof() : 0);
+}
+
 ModuleDesign CollisionCheckModule::inventory() const {
   const int D = ctx_.arch.max_dof;
   const auto& cc = ctx_.arch.collision_check;
@@ -109,6 +120,12 @@ ModuleDesign CollisionCheckModule::inventory() const {
   m.parts.push_back(
       {"kinematics adders", Primitive::kAdder, U * ceil_div(3 * cc.fk_multipliers, 4)});
   m.parts.push_back({"link OBB registers", Primitive::kRegisterBit, U * D * obb_bits(ctx_.arch)});
+  if (const FixedKinematics* fk = datapath_.kinematics(); fk != nullptr && fk->table_bits() > 0) {
+    // Fixed point: a quarter-wave sine ROM per unit (held as register bits: an upper bound on
+    // a ROM's area), read for each joint's sine and cosine.
+    m.parts.push_back({"sine ROM", Primitive::kRegisterBit,
+                       U * fk->rom_words() * static_cast<std::int64_t>(word_bits(ctx_.arch))});
+  }
   // Motion table: one entry per motion in flight (remaining points, collided, origin, tag).
   m.parts.push_back(
       {"motion table", Primitive::kRegisterBit,
@@ -130,18 +147,16 @@ void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Con
   ++task().stats.motions_checked;
   // The same points as CollisionChecker::motion_free, computed the same way.
   const int q = CollisionChecker::check_points(from, to, ctx_.planner.resolution());
-  const double margin =
-      CollisionChecker::motion_margin(ctx_.robot, from, to, q, ctx_.planner.swept_margin);
+  const double margin = datapath_.motion_margin(from, to, q, ctx_.planner.swept_margin);
   motions_[motion_id].remaining = q - 1;
   for (int k = 1; k < q; ++k) {
-    const double s = static_cast<double>(k) / (q - 1);
     Point p;
     if (!spare_points_.empty()) {
       p = std::move(spare_points_.back());
       spare_points_.pop_back();
     }
     p.motion = motion_id;
-    p.q = from + s * (to - from);
+    p.q = datapath_.check_point(from, to, k, q);
     p.margin = margin;
     p.start = 0;
     points_->write(std::move(p));
@@ -171,8 +186,7 @@ void CollisionCheckModule::request_dispatcher() {
 void CollisionCheckModule::kinematics_stage(int unit) {
   Unit& U = units_[static_cast<std::size_t>(unit)];
   const auto& cc = ctx_.arch.collision_check;
-  const int cycles =
-      1 + (kinematics_multiplies(ctx_.robot) + cc.fk_multipliers - 1) / cc.fk_multipliers;
+  const int cycles = 1 + (fk_multiplies() + cc.fk_multipliers - 1) / cc.fk_multipliers;
   for (;;) {
     Point p = points_->read();
     p.start = ctx_.clock.now();
@@ -180,7 +194,7 @@ void CollisionCheckModule::kinematics_stage(int unit) {
       point_done(p, true);
       continue;
     }
-    ctx_.robot.link_obbs(p.q, p.links);
+    datapath_.link_obbs(p.q, p.links);
     actions_.count(check_point_);
     actions_.count(link_box_, static_cast<std::int64_t>(p.links.size()));
     for (Obb& link : p.links) link.half_extents.array() += p.margin;

@@ -19,6 +19,7 @@
 
 #include "models/geometry/sat.h"
 #include "models/planning/obstacle_sat.h"
+#include "models/planning/robot_datapath.h"
 #include "modules/collision_check/collision_check_if.h"
 
 namespace scalempa {
@@ -34,6 +35,10 @@ class CollisionCheckModule : public CollisionCheckIf {
   // Multiplies of the robot's forward kinematics for one configuration (our estimate: a 3x4
   // transform product per joint, 36, plus 12 per link box; a drone needs none).
   static int kinematics_multiplies(const Robot& robot);
+  // What one configuration's kinematics costs on this datapath: in fixed mode each joint's sine
+  // and cosine add an interpolation (a multiply and two additions each) after the table read.
+  int fk_multiplies() const;
+  int fk_additions() const;
 
  protected:
   // Who fills a point's candidates between the kinematics and OBB-load stages: the module's
@@ -106,7 +111,8 @@ class CollisionCheckModule : public CollisionCheckIf {
   // would otherwise allocate its link boxes and candidate lists afresh (host time only).
   std::vector<Point> spare_points_;
   int next_motion_ = 0;
-  ObstacleSat sat_;  // this task's
+  RobotDatapath datapath_;  // check points and link boxes as the kernel's checker makes them
+  ObstacleSat sat_;         // this task's
   ActionCounter::Id check_point_, link_box_, sat_test_;
 };
 

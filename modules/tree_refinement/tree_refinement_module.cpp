@@ -254,7 +254,8 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
     if (rewrites > 0)
       written = std::max(written, tree_memory.reserve(ctx_.clock, 0, rewrites, false, true));
     commit_unit_->work(ctx_.clock, 1 + static_cast<std::int64_t>(c.rewires.size()));
-    if (t.kernel.near_goal(c)) t.kernel.connect_goal(c, check({{c.x_new, t.task.goal}})[0]);
+    if (t.kernel.near_goal(c))
+      t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}})[0]);
   }
   ctx_.clock.wait(written - ctx_.clock.now());
   ctx_.trace.record("tree_refinement", "tree-update", "commit", t0, ctx_.clock.now());

@@ -10,6 +10,7 @@
 #include <fcl/fcl.h>
 #include <gtest/gtest.h>
 
+#include "models/fixed/config_words.h"
 #include "models/geometry/motion.h"
 #include "models/planning/planner.h"
 #include "models/robot/robot.h"
@@ -60,24 +61,28 @@ inline std::vector<Config> segment_points(const Config& a, const Config& b, doub
 }
 
 // Start and goal, joint limits, the cost, and every point of every segment (at the planner's
-// check points, `divisor` times finer) free by FCL. Returns the number of segments with a
-// colliding point.
+// check points, `divisor` times finer) free by FCL. With `words` (a fixed datapath) the path is
+// of configuration words from the rounded start to the rounded goal, and its cost the sum of
+// its edges as the datapath rounds them. Returns the number of segments with a colliding point.
 inline int check_path(const Robot& robot, const Task& task, const PlanResult& r, double resolution,
-                      int divisor) {
+                      int divisor, const ConfigWords* words = nullptr) {
   EXPECT_TRUE(r.success);
   if (r.path.size() < 2) {
     ADD_FAILURE() << "path of " << r.path.size() << " points";
     return 1;
   }
-  EXPECT_LE((r.path.front() - task.start).norm(), 1e-9);
-  EXPECT_LE((r.path.back() - task.goal).norm(), 1e-9);
+  const Config start = words ? words->round(task.start) : task.start;
+  const Config goal = words ? words->round(task.goal) : task.goal;
+  EXPECT_LE((r.path.front() - start).norm(), 1e-9);
+  EXPECT_LE((r.path.back() - goal).norm(), 1e-9);
   const FclScene scene(robot, task.obstacles);
   EXPECT_FALSE(scene.collides(r.path.front())) << "start";
   double cost = 0;
   int bad_segments = 0;
   for (std::size_t k = 1; k < r.path.size(); ++k) {
     EXPECT_TRUE(robot.within_limits(r.path[k])) << "waypoint " << k;
-    cost += (r.path[k] - r.path[k - 1]).norm();
+    if (words) EXPECT_TRUE(words->is_word(r.path[k])) << "waypoint " << k;
+    cost += words ? words->edge(r.path[k - 1], r.path[k]) : (r.path[k] - r.path[k - 1]).norm();
     const std::vector<Config> points =
         segment_points(r.path[k - 1], r.path[k], resolution, divisor);
     int first = -1, last = -1;
@@ -102,13 +107,13 @@ inline int check_path(const Robot& robot, const Task& task, const PlanResult& r,
 // order), each under a trace naming its task. Returns how many were solved.
 inline int expect_solved_paths_free(const Robot& robot, const std::vector<Task>& tasks,
                                     const std::vector<PlanResult>& results, double resolution,
-                                    int divisor) {
+                                    int divisor, const ConfigWords* words = nullptr) {
   int solved = 0;
   for (std::size_t t = 0; t < results.size(); ++t) {
     if (!results[t].success) continue;
     ++solved;
     SCOPED_TRACE("task " + std::to_string(t));
-    EXPECT_EQ(check_path(robot, tasks[t], results[t], resolution, divisor), 0);
+    EXPECT_EQ(check_path(robot, tasks[t], results[t], resolution, divisor, words), 0);
   }
   return solved;
 }

@@ -1,9 +1,10 @@
-// The fixed-point datapath (architecture.datapath.format: fixed; issue 13, its SAT so far): the
-// timed model plans exactly what the software grid planner plans with the same arithmetic, at
-// the paper's 16 bits and at 12, on the drone and the ViperX 300; every solved path re-checks
-// collision-free with FCL in double precision at ten times the planner's check-point density;
-// and the width changes what is planned, while the double datapath's default plan is the float
-// one.
+// The fixed-point datapath (architecture.datapath.format: fixed; issue 13): the timed model
+// plans exactly what the software grid planner plans with the same arithmetic (configuration
+// words, distances and costs on them, the table kinematics, the conservative SAT), at the
+// paper's 16 bits and at 12, on the drone and the ViperX 300; every solved path, of words from
+// the rounded start to the rounded goal, re-checks collision-free with FCL in double precision
+// at ten times the planner's check-point density; and the width changes what is planned.
+#include <algorithm>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -29,8 +30,9 @@ TEST_P(FixedDatapathTest, SimulatedPlanEqualsSoftwarePlanAndPathsRecheckFree) {
   ASSERT_TRUE(config.planner.datapath.fixed());
   const Workload workload = make_workload(config);
   const std::vector<PlanResult> sw = expect_sim_plans_as_software(config, workload);
+  const ConfigWords words(workload.robot, bits);
   EXPECT_GT(expect_solved_paths_free(workload.robot, workload.tasks.tasks, sw,
-                                     config.planner.resolution(), 10),
+                                     config.planner.resolution(), 10, &words),
             0);
 }
 
@@ -41,16 +43,28 @@ INSTANTIATE_TEST_SUITE_P(Widths, FixedDatapathTest,
                            return std::get<0>(i.param) + "_" + std::to_string(std::get<1>(i.param));
                          });
 
-// 12-bit words call more check points colliding than double precision does, so the plan moves;
-// 32-bit words are close enough to double that the first task plans the same tree.
+// 12-bit words call more check points colliding than double precision does, so the plan moves
+// at once. 32-bit words are close to double: the first task's tree starts as double's, its first
+// 50 nodes the same within a few ulps (2^-29 here), and then parts from it, since a decision
+// that double precision takes at a tie (a motion a whole number of check steps long, say) can
+// fall either way by an ulp.
 TEST_F(SimTest, FixedDatapathWidthChangesWhatIsPlanned) {
   const RunConfig base = load_config("viperx300", {}, 1);
   const Workload w = make_workload(base);
   const PlanResult exact = run_software(base, w).front();
   const PlanResult narrow = run_software(load_config("viperx300", fixed(12), 1), w).front();
   const PlanResult wide = run_software(load_config("viperx300", fixed(32), 1), w).front();
-  EXPECT_NE(narrow.tree_q, exact.tree_q);
-  EXPECT_EQ(wide.tree_q, exact.tree_q);
+  const auto same_prefix = [&](const PlanResult& r) {
+    std::size_t n = 0;
+    while (n < std::min(r.tree_q.size(), exact.tree_q.size()) &&
+           r.tree_parent[n] == exact.tree_parent[n] &&
+           (r.tree_q[n] - exact.tree_q[n]).cwiseAbs().maxCoeff() < 1e-6)
+      ++n;
+    return n;
+  };
+  EXPECT_LT(same_prefix(narrow), 10u);
+  EXPECT_GE(same_prefix(wide), 50u);
+  EXPECT_NE(wide.tree_q[1], exact.tree_q[1]);  // the words are not double's values
 }
 
 TEST_F(SimTest, OnlyAFixedDatapathTakesAnotherWidth) {

@@ -394,11 +394,19 @@ TEST_F(PowerDesign, TheDatapathWordScalesArithmeticAndValueWordsNotAddresses) {
                    {"architecture.datapath.bits", std::to_string(bits)}});
   };
   const AreaResult w16 = area_of(fixed(16)), w32 = area_of(fixed(32)), w12 = area_of(fixed(12));
-  // float is charged as 16 bits; fixed adds only its SAT margin unit's adders and comparators
-  // (CollisionCheckModule::sat_cost), a few hundred um^2.
+  // float is charged as 16 bits; fixed adds its SAT margin unit's adders and comparators
+  // (CollisionCheckModule::sat_cost), the kinematics' sine ROM and a second cost word per tree
+  // node (models/fixed/config_words.h), nothing else.
   const AreaResult float16 = area_of(baxter());
   EXPECT_GT(w16.area_um2, float16.area_um2);
-  EXPECT_LT(w16.area_um2, float16.area_um2 + 2000);
+  auto part_um2 = [](const AreaResult& a, const std::string& name) {
+    double s = 0;
+    for (const ModuleArea& m : a.modules)
+      for (const PartArea& part : m.parts) s += part.name == name ? part.area_um2 : 0;
+    return s;
+  };
+  EXPECT_GT(part_um2(w16, "sine ROM"), 0);
+  EXPECT_EQ(part_um2(float16, "sine ROM"), 0);
   EXPECT_EQ(w16.multipliers, float16.multipliers);
   EXPECT_EQ(w32.word_bits, 32);
   EXPECT_EQ(w32.multipliers, w16.multipliers);
@@ -422,9 +430,12 @@ TEST_F(PowerDesign, TheDatapathWordScalesArithmeticAndValueWordsNotAddresses) {
     return 0;
   };
   EXPECT_EQ(bank_bits(w32, "obstacle_obb_memory"), 2 * bank_bits(w16, "obstacle_obb_memory"));
-  // A tree node's configuration (7 words) and cost grow by 16 bits each; its three IDs do not.
+  // A tree node's configuration (7 words) and cost (two words in fixed point) grow by 16 bits
+  // each; its three IDs do not.
   EXPECT_EQ(bank_bits(w32, "exploration_tree_memory") - bank_bits(w16, "exploration_tree_memory"),
-            (7 + 1) * 16);
+            (7 + 2) * 16);
+  EXPECT_EQ(bank_bits(w16, "exploration_tree_memory"),
+            bank_bits(float16, "exploration_tree_memory") + 16);
   EXPECT_EQ(bank_bits(w32, "multires_hash_grid_memory"),
             bank_bits(w16, "multires_hash_grid_memory"));
   EXPECT_LT(w12.area_um2, w16.area_um2);
