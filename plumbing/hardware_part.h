@@ -2,6 +2,8 @@
 // What the top level needs from every module and memory of the design, whatever its family or
 // variant: its hardware inventory (for area), its counted actions (for energy), the memories it
 // talks to, and the per-task hooks.
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "models/planning/plan_stats.h"
@@ -12,6 +14,15 @@
 namespace scalempa {
 
 class MemoryLink;
+
+// Accesses of one port group (named `banks` in the reports, as the paper's Grid and Linked
+// Memory are called banks there; not the `banks` key, which interleaves a group's words), or of
+// one read-only bank of a module (HardwarePart::rom_reads).
+struct BankStats {
+  std::string name;
+  std::int64_t reads = 0;
+  std::int64_t writes = 0;
+};
 
 class HardwarePart {
  public:
@@ -26,6 +37,9 @@ class HardwarePart {
   virtual void finish_task(PlanStats& stats) const { (void)stats; }
 
   const ActionCounter& actions() const { return actions_; }
+  // Reads of the read-only banks of its own inventory (tables in a module, not a memory
+  // subsystem: no ports, no contention), by bank name, for their energy.
+  virtual std::vector<BankStats> rom_reads() const { return {}; }
   // The memory sockets it initiates on, each naming the memory subsystem it must be bound to.
   const std::vector<MemoryLink*>& memory_links() const { return links_; }
 

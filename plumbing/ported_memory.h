@@ -50,14 +50,6 @@ struct AccessExtension : tlm::tlm_extension<AccessExtension> {
   }
 };
 
-// Accesses of one port group (named `banks` in the reports, as the paper's Grid and Linked
-// Memory are called banks there; not the `banks` key, which interleaves a group's words).
-struct BankStats {
-  std::string name;
-  std::int64_t reads = 0;
-  std::int64_t writes = 0;
-};
-
 // The functional side of a memory: a pointer to its models/ data structure, of the type the
 // memory documents (std::any_cast checks it).
 class MemoryContentsIf : public virtual sc_core::sc_interface {

@@ -1,9 +1,10 @@
 #pragma once
 // The arithmetic of the datapath (issue 13; the paper's is 16-bit, "the same numerical precision
-// as MOPED"). `float`: double precision, charged as 16-bit units. `fixed`: the SAT datapath
-// computes in `bits`-wide fixed-point words, conservatively (models/fixed/fixed_sat.h), so what
-// is planned changes with the width and no colliding pair is ever called free. Still in double
-// in fixed mode: configurations, distances and forward kinematics. Area and energy follow
+// as MOPED"). `float`: double precision, charged as 16-bit units. `fixed`: configurations,
+// distances and costs (models/fixed/config_words.h), forward kinematics
+// (models/fixed/fixed_kinematics.h) and the SAT (models/fixed/fixed_sat.h) compute in
+// `bits`-wide fixed-point words, the kinematics and SAT conservatively, so what is planned
+// changes with the width and no colliding pair is ever called free. Area and energy follow
 // `bits` (models/power/power_model.h, Design::word_bits). It changes what is planned, so the
 // planner gets it too (PlannerConfig::datapath, copied by RunConfig).
 #include <string>

@@ -158,7 +158,8 @@ struct PlannerConfig {
   // The MBR-tree index's fan-out (architecture.neighbor_search.mbr_fanout): its results are
   // exact whatever the fan-out, so it changes only the work counted, not what is planned.
   int mbr_fanout = 8;
-  // The datapath's arithmetic (architecture.datapath): the collision checks' SAT in fixed point.
+  // The datapath's arithmetic (architecture.datapath): configurations, distances, kinematics
+  // and the SAT in fixed point.
   DatapathConfig datapath;
   // Leaf records an MBR-tree nearest query reads at most (architecture.neighbor_search.
   // mbr_nn_leaves; 0: exact). This one changes what is planned.

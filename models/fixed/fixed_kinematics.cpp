@@ -44,12 +44,8 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
   growth_.assign(static_cast<std::size_t>(robot.link_count()), 0.0);
   if (robot.is_drone()) return;  // the box is the configuration word itself: nothing to grow
 
-  // Table: the smallest T with h^2 / 8 <= u / 2, capped.
   const double u = unit_.ulp();
-  table_bits_ = 2;
-  while (table_bits_ < kMaxTableBits &&
-         std::pow(kTwoPi / std::ldexp(1.0, table_bits_), 2) / 8 > 0.5 * u)
-    ++table_bits_;
+  table_bits_ = table_bits_for(bits);
   const int n = 1 << table_bits_;
   const double h = kTwoPi / n;
   table_.resize(static_cast<std::size_t>(n) + 1);
@@ -131,6 +127,14 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
   };
   for (std::size_t k = 0; k < spec.links.size(); ++k)
     growth_[k] = std::max(point_error(spec.links[k].from), point_error(spec.links[k].to));
+}
+
+int FixedKinematics::table_bits_for(int bits) {
+  // The smallest T with h^2 / 8 <= u / 2 (u the rotation entries' ulp), capped.
+  const double u = FixedFormat::for_range(bits, 1.5).ulp();
+  int t = 2;
+  while (t < kMaxTableBits && std::pow(kTwoPi / std::ldexp(1.0, t), 2) / 8 > 0.5 * u) ++t;
+  return t;
 }
 
 Mat3 FixedKinematics::round_rotation(const Mat3& m) const {

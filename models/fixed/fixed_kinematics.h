@@ -42,7 +42,10 @@ class FixedKinematics {
   // A bound on |sin - sin(angle)| and |cos - cos(angle)| of sincos().
   double trig_error() const { return trig_error_; }
   int table_bits() const { return table_bits_; }
-  int rom_words() const { return (1 << table_bits_) / 4 + 1; }
+  // The table a `bits`-wide datapath builds (whatever the robot: the chip is the same for all):
+  // 2^T entries per turn, a quarter-wave ROM of 2^T / 4 + 1 words.
+  static int table_bits_for(int bits);
+  static int rom_words_for(int bits) { return (1 << table_bits_for(bits)) / 4 + 1; }
   // The error bound of link k's segment end points (0 for the drone, whose box is its word).
   double growth(int link) const { return growth_[static_cast<std::size_t>(link)]; }
   double max_growth() const;

@@ -1,6 +1,7 @@
 #define SC_INCLUDE_DYNAMIC_PROCESSES
 #include "modules/collision_check/collision_check_module.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "models/geometry/sat.h"
@@ -16,7 +17,10 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
 
 CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildContext& ctx,
                                            GatherStages gather)
-    : CollisionCheckIf(name, ctx), datapath_(ctx.planner.datapath, ctx.robot) {
+    : CollisionCheckIf(name, ctx),
+      datapath_(ctx.planner.datapath, ctx.robot),
+      rom_reads_per_point_(
+          datapath_.kinematics() != nullptr && !ctx.robot.is_drone() ? 2 * ctx.robot.dof() : 0) {
   const FifoDepthsConfig& f = ctx.arch.fifos;
   points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points);
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
@@ -30,7 +34,8 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
                       {},
                       p + ".gather",
                       p + ".load",
-                      p + ".sat"});
+                      p + ".sat",
+                      0});
   }
   // A check point: the robot's forward kinematics (adders in the 3/4 ratio of a 3x4 transform
   // product); a link box written to the link registers; a full SAT test (all 15 axes in the
@@ -80,6 +85,18 @@ int CollisionCheckModule::kinematics_multiplies(const Robot& robot) {
   return robot.is_drone() ? 0 : 36 * robot.dof() + 12 * robot.link_count();
 }
 
+std::string CollisionCheckModule::rom_bank(int unit) {
+  return "cc_unit" + std::to_string(unit) + "_sine_rom";
+}
+
+std::vector<BankStats> CollisionCheckModule::rom_reads() const {
+  std::vector<BankStats> out;
+  if (rom_reads_per_point_ == 0) return out;
+  for (std::size_t u = 0; u < units_.size(); ++u)
+    out.push_back({rom_bank(static_cast<int>(u)), units_[u].rom_reads, 0});
+  return out;
+}
+
 int CollisionCheckModule::fk_multiplies() const {
   const bool table = datapath_.kinematics() != nullptr && !ctx_.robot.is_drone();
   return kinematics_multiplies(ctx_.robot) + (table ? 2 * ctx_.robot.dof() : 0);
@@ -120,11 +137,15 @@ ModuleDesign CollisionCheckModule::inventory() const {
   m.parts.push_back(
       {"kinematics adders", Primitive::kAdder, U * ceil_div(3 * cc.fk_multipliers, 4)});
   m.parts.push_back({"link OBB registers", Primitive::kRegisterBit, U * D * obb_bits(ctx_.arch)});
-  if (const FixedKinematics* fk = datapath_.kinematics(); fk != nullptr && fk->table_bits() > 0) {
-    // Fixed point: a quarter-wave sine ROM per unit (held as register bits: an upper bound on
-    // a ROM's area), read for each joint's sine and cosine.
-    m.parts.push_back({"sine ROM", Primitive::kRegisterBit,
-                       U * fk->rom_words() * static_cast<std::int64_t>(word_bits(ctx_.arch))});
+  if (ctx_.arch.datapath.fixed()) {
+    // Fixed point: a quarter-wave sine ROM per unit, read once for each joint's sine and once
+    // for its cosine: row j holds entries j and j + 1, the two the interpolation needs (rows of
+    // at least 32 bits, the table's narrowest macro). Charged as an SRAM macro of its size (a
+    // ROM is no larger).
+    const int row_bits = std::max(32, 2 * word_bits(ctx_.arch));
+    for (int u = 0; u < cc.units; ++u)
+      m.banks.push_back({"collision_check", rom_bank(u),
+                         FixedKinematics::rom_words_for(word_bits(ctx_.arch)) - 1, row_bits, ""});
   }
   // Motion table: one entry per motion in flight (remaining points, collided, origin, tag).
   m.parts.push_back(
@@ -195,6 +216,7 @@ void CollisionCheckModule::kinematics_stage(int unit) {
       continue;
     }
     datapath_.link_obbs(p.q, p.links);
+    if (rom_reads_per_point_ > 0) U.rom_reads += rom_reads_per_point_;
     actions_.count(check_point_);
     actions_.count(link_box_, static_cast<std::int64_t>(p.links.size()));
     for (Obb& link : p.links) link.half_extents.array() += p.margin;

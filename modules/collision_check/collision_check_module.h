@@ -39,6 +39,8 @@ class CollisionCheckModule : public CollisionCheckIf {
   // and cosine add an interpolation (a multiply and two additions each) after the table read.
   int fk_multiplies() const;
   int fk_additions() const;
+  // The units' sine ROM reads (fixed point: a sine and a cosine per joint and check point).
+  std::vector<BankStats> rom_reads() const override;
 
  protected:
   // Who fills a point's candidates between the kinematics and OBB-load stages: the module's
@@ -103,7 +105,9 @@ class CollisionCheckModule : public CollisionCheckIf {
     AccessChains loads;  // the load stage's OBB reads, rebuilt per point
     // The stages' trace names, built once rather than per point.
     std::string gather_trace, load_trace, sat_trace;
+    std::int64_t rom_reads = 0;
   };
+  static std::string rom_bank(int unit);
   BoundedFifo<Point>* points_;  // the shared check-point queue: the module's input FIFO
   std::vector<Unit> units_;
   std::map<int, Motion> motions_;
@@ -112,7 +116,8 @@ class CollisionCheckModule : public CollisionCheckIf {
   std::vector<Point> spare_points_;
   int next_motion_ = 0;
   RobotDatapath datapath_;  // check points and link boxes as the kernel's checker makes them
-  ObstacleSat sat_;         // this task's
+  int rom_reads_per_point_;
+  ObstacleSat sat_;  // this task's
   ActionCounter::Id check_point_, link_box_, sat_test_;
 };
 

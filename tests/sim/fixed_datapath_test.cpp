@@ -37,7 +37,7 @@ TEST_P(FixedDatapathTest, SimulatedPlanEqualsSoftwarePlanAndPathsRecheckFree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Widths, FixedDatapathTest,
-                         testing::Combine(testing::Values("drone", "viperx300"),
+                         testing::Combine(testing::Values("drone", "viperx300", "rozum", "baxter"),
                                           testing::Values(16, 12)),
                          [](const testing::TestParamInfo<Param>& i) {
                            return std::get<0>(i.param) + "_" + std::to_string(std::get<1>(i.param));
@@ -65,6 +65,24 @@ TEST_F(SimTest, FixedDatapathWidthChangesWhatIsPlanned) {
   EXPECT_LT(same_prefix(narrow), 10u);
   EXPECT_GE(same_prefix(wide), 50u);
   EXPECT_NE(wide.tree_q[1], exact.tree_q[1]);  // the words are not double's values
+}
+
+// The kinematics' sine ROMs are read once per sine and once per cosine: 2 D reads per check
+// point, shared by the units that computed them; the drone reads none, float has no ROM.
+TEST_F(SimTest, FixedKinematicsReadsItsSineTableTwicePerJointAndCheckPoint) {
+  for (const std::string robot : {"viperx300", "drone"}) {
+    const RunConfig config = load_config(robot, fixed(16), 1);
+    const Workload w = make_workload(config);
+    const SimRunResult sim = run_sim(config, w);
+    std::int64_t points = 0, reads = 0;
+    for (const SimTaskResult& t : sim.tasks) points += t.plan.stats.check_points;
+    for (const MemoryStats& m : sim.rom_banks)
+      for (const BankStats& b : m.banks) reads += b.reads;
+    EXPECT_GT(points, 0);
+    EXPECT_EQ(reads, robot == "drone" ? 0 : 2 * w.robot.dof() * points) << robot;
+  }
+  const RunConfig plain = load_config("viperx300", {}, 1);
+  EXPECT_TRUE(run_sim(plain, make_workload(plain)).rom_banks.empty());
 }
 
 TEST_F(SimTest, OnlyAFixedDatapathTakesAnotherWidth) {

@@ -399,14 +399,16 @@ TEST_F(PowerDesign, TheDatapathWordScalesArithmeticAndValueWordsNotAddresses) {
   // node (models/fixed/config_words.h), nothing else.
   const AreaResult float16 = area_of(baxter());
   EXPECT_GT(w16.area_um2, float16.area_um2);
-  auto part_um2 = [](const AreaResult& a, const std::string& name) {
-    double s = 0;
+  auto rom_words = [](const AreaResult& a) {
+    std::int64_t words = 0;
     for (const ModuleArea& m : a.modules)
-      for (const PartArea& part : m.parts) s += part.name == name ? part.area_um2 : 0;
-    return s;
+      for (const BankArea& b : m.banks)
+        words += b.bank.bank.find("sine_rom") != std::string::npos ? b.bank.words : 0;
+    return words;
   };
-  EXPECT_GT(part_um2(w16, "sine ROM"), 0);
-  EXPECT_EQ(part_um2(float16, "sine ROM"), 0);
+  EXPECT_GT(rom_words(w16), 0);
+  EXPECT_EQ(rom_words(float16), 0);
+  EXPECT_GT(rom_words(w32), rom_words(w16));  // a finer table for a wider word
   EXPECT_EQ(w16.multipliers, float16.multipliers);
   EXPECT_EQ(w32.word_bits, 32);
   EXPECT_EQ(w32.multipliers, w16.multipliers);

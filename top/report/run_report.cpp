@@ -27,6 +27,9 @@ void add_area_and_power(const RunConfig& config, const Workload& workload, const
   for (const MemoryStats& m : sim.memories) {
     for (const BankStats& b : m.banks) act.banks.push_back({m.name, b.name, b.reads, b.writes});
   }
+  for (const MemoryStats& m : sim.rom_banks) {
+    for (const BankStats& b : m.banks) act.banks.push_back({m.name, b.name, b.reads, b.writes});
+  }
   for (const FifoStats& f : sim.fifos) act.fifos.push_back({f.name, f.writes, f.reads});
   act.cycles = sim.total_cycles;
   act.clock_mhz = a.clock_mhz;

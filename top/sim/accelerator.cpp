@@ -186,6 +186,8 @@ SimRunResult Accelerator::collect() const {
     r.operations[p->inventory().name].add(p->actions().operations());
     const nlohmann::ordered_json actions = p->actions().to_json();
     if (!actions.empty()) r.actions[name] = actions;
+    const std::vector<BankStats> roms = p->rom_reads();
+    if (!roms.empty()) r.rom_banks.push_back({p->inventory().name, 0, 0, roms, 0});
   }
   for (const PortedMemory* m : built_memories_)
     r.memories.push_back({m->name(), m->ports(), m->latency(), m->banks(), m->queue_cycles()});

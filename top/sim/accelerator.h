@@ -64,8 +64,9 @@ struct SimRunResult {
   std::vector<FifoStats> fifos;
   std::vector<UnitStats> units;
   std::vector<MemoryStats> memories;
-  Design design;                                      // what was built
-  AreaResult area;                                    // its area under the config's table
+  std::vector<MemoryStats> rom_banks;  // modules' read-only tables (HardwarePart::rom_reads)
+  Design design;                       // what was built
+  AreaResult area;                     // its area under the config's table
   std::map<std::string, OperationCounts> operations;  // of every part's actions, per module
   nlohmann::ordered_json actions;                     // every part's action counts
   double wall_seconds = 0;
