@@ -142,10 +142,12 @@ ModuleDesign CollisionCheckModule::inventory() const {
     // for its cosine: row j holds entries j and j + 1, the two the interpolation needs (rows of
     // at least 32 bits, the table's narrowest macro). Charged as an SRAM macro of its size (a
     // ROM is no larger).
+    // Below 12 bits the table has fewer than 32 rows, less than the smallest macro of our tech
+    // tables (0.125 KB of 32-bit words): it is built as one.
     const int row_bits = std::max(32, 2 * word_bits(ctx_.arch));
+    const int rows = std::max(32, FixedKinematics::rom_words_for(word_bits(ctx_.arch)) - 1);
     for (int u = 0; u < cc.units; ++u)
-      m.banks.push_back({"collision_check", rom_bank(u),
-                         FixedKinematics::rom_words_for(word_bits(ctx_.arch)) - 1, row_bits, ""});
+      m.banks.push_back({"collision_check", rom_bank(u), rows, row_bits, ""});
   }
   // Motion table: one entry per motion in flight (remaining points, collided, origin, tag).
   m.parts.push_back(
