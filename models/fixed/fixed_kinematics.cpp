@@ -1,6 +1,7 @@
 #include "models/fixed/fixed_kinematics.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace scalempa {
@@ -11,10 +12,6 @@ constexpr int kMaxTableBits = 12;
 // Covers what the double evaluation of an exact product adds at 32 bits (relative 2^-52) and the
 // phase's own round-off: far below any ulp of the formats, but the bound must hold.
 constexpr double kSlack = 1e-12;
-
-Vec3 vec3(const std::vector<double>& v) {
-  return Vec3(v[0], v[1], v[2]);
-}
 
 Mat3 cross_matrix(const Vec3& k) {
   Mat3 m;
@@ -56,13 +53,13 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
   trig_error_ = h * h / 8 + 0.5 * u + (h + u) * std::ldexp(1.0, -(bits + 1)) + 0.5 * u + kSlack;
 
   // The position word holds every point of the chain: no sum of offsets exceeds this.
-  const bool dh = spec.convention == "dh";
-  double reach = vec3(spec.base.xyz).norm() + vec3(spec.tool.xyz).norm();
+  dh_ = spec.convention == "dh";
+  double reach = spec_vec3(spec.base.xyz).norm() + spec_vec3(spec.tool.xyz).norm();
   for (const JointSpec& j : spec.joints)
-    reach += dh ? Vec3(j.dh.a, 0, j.dh.d).norm() : vec3(j.origin.xyz).norm();
+    reach += dh_ ? Vec3(j.dh.a, 0, j.dh.d).norm() : spec_vec3(j.origin.xyz).norm();
   double offset = 0;
   for (const LinkSpec& l : spec.links)
-    offset = std::max({offset, vec3(l.from.offset).norm(), vec3(l.to.offset).norm()});
+    offset = std::max({offset, spec_vec3(l.from.offset).norm(), spec_vec3(l.to.offset).norm()});
   position_ = FixedFormat::for_range(bits, reach + offset + 1);
 
   const Eigen::Isometry3d base = spec_pose(spec.base), tool = spec_pose(spec.tool);
@@ -71,7 +68,7 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
   tool_rotation_ = round_rotation(tool.linear());
   tool_translation_ = round_position(tool.translation());
   for (const JointSpec& j : spec.joints) {
-    if (dh) {
+    if (dh_) {
       joint_rotation_.push_back(
           round_rotation(Eigen::AngleAxisd(j.dh.alpha, Vec3::UnitX()).toRotationMatrix()));
       joint_translation_.push_back(round_position(Vec3(j.dh.a, 0, j.dh.d)));
@@ -80,7 +77,7 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
       const Eigen::Isometry3d o = spec_pose(j.origin);
       joint_rotation_.push_back(round_rotation(o.linear()));
       joint_translation_.push_back(round_position(o.translation()));
-      axis_.push_back(vec3(j.axis).normalized());
+      axis_.push_back(spec_vec3(j.axis).normalized());
     }
   }
 
@@ -93,7 +90,7 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
   for (std::size_t i = 0; i < spec.joints.size(); ++i) {
     const JointSpec& j = spec.joints[i];
     double mu, tau, t;
-    if (dh) {
+    if (dh_) {
       const double ez = 2 * trig_error_;  // Rz: four entries off by the trig error
       t = Vec3(j.dh.a, 0, j.dh.d).norm();
       mu = product(ez, constant_rotation);
@@ -107,7 +104,7 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
               trig_error_ * (std::abs(K(r, c)) + std::abs(K2(r, c))) + 0.5 * u + kSlack;
           sum += e * e;
         }
-      t = vec3(j.origin.xyz).norm();
+      t = spec_vec3(j.origin.xyz).norm();
       mu = product(constant_rotation, std::sqrt(sum));
       tau = position_rounding;
     }
@@ -116,13 +113,13 @@ FixedKinematics::FixedKinematics(const Robot& robot, int bits)
     eR.push_back(product(er, mu));
   }
   {
-    const double er = eR.back(), e = ep.back(), t = vec3(spec.tool.xyz).norm();
+    const double er = eR.back(), e = ep.back(), t = spec_vec3(spec.tool.xyz).norm();
     ep.push_back(e + er * t + (1 + er) * position_rounding + position_rounding);
     eR.push_back(product(er, constant_rotation));
   }
   const auto point_error = [&](const LinkPointSpec& lp) {
     const auto f = static_cast<std::size_t>(lp.frame);
-    const double o = vec3(lp.offset).norm();
+    const double o = spec_vec3(lp.offset).norm();
     return ep[f] + eR[f] * o + (1 + eR[f]) * position_rounding + position_rounding;
   };
   for (std::size_t k = 0; k < spec.links.size(); ++k)
@@ -174,7 +171,7 @@ FixedKinematics::Local FixedKinematics::local(int joint, double angle) const {
   double s, c;
   sincos(angle, &s, &c);
   Local l;
-  if (robot_->spec().convention == "dh") {
+  if (dh_) {
     Mat3 rz;
     rz << c, -s, 0, s, c, 0, 0, 0, 1;
     l.rotation = round_rotation(rz * joint_rotation_[i]);
@@ -189,32 +186,34 @@ FixedKinematics::Local FixedKinematics::local(int joint, double angle) const {
 }
 
 void FixedKinematics::link_obbs(const Config& q, std::vector<Obb>& out) const {
-  const RobotSpec& spec = robot_->spec();
+  // The drone's box is its configuration word: double precision's box is already the datapath's.
   if (robot_->is_drone()) {
-    out.resize(1);
-    out[0].center = q.head<3>();
-    out[0].rotation = Mat3::Identity();
-    out[0].half_extents = vec3(spec.body_half_extents);
+    robot_->link_obbs(q, out);
     return;
   }
-  const bool dh = spec.convention == "dh";
-  std::vector<Mat3> R{base_rotation_};
-  std::vector<Vec3> P{base_translation_};
-  for (int i = 0; i < robot_->dof(); ++i) {
-    const double angle = q[i] + (dh ? spec.joints[static_cast<std::size_t>(i)].dh.theta_offset : 0);
+  const RobotSpec& spec = robot_->spec();
+  // Frames 0 (base) .. dof (after each joint) and dof + 1 (tool), as Robot::frames numbers them.
+  std::array<Mat3, kMaxDof + 2> R;
+  std::array<Vec3, kMaxDof + 2> P;
+  R[0] = base_rotation_;
+  P[0] = base_translation_;
+  const int n = robot_->dof();
+  for (int i = 0; i < n; ++i) {
+    const double angle =
+        q[i] + (dh_ ? spec.joints[static_cast<std::size_t>(i)].dh.theta_offset : 0);
     const Local l = local(i, angle);
-    P.push_back(round_position(P.back() + R.back() * l.translation));
-    R.push_back(round_rotation(R.back() * l.rotation));
+    P[i + 1] = round_position(P[i] + R[i] * l.translation);
+    R[i + 1] = round_rotation(R[i] * l.rotation);
   }
-  P.push_back(round_position(P.back() + R.back() * tool_translation_));
-  R.push_back(round_rotation(R.back() * tool_rotation_));
+  P[n + 1] = round_position(P[n] + R[n] * tool_translation_);
+  R[n + 1] = round_rotation(R[n] * tool_rotation_);
   out.resize(spec.links.size());
   for (std::size_t k = 0; k < spec.links.size(); ++k) {
     const LinkSpec& l = spec.links[k];
     const auto fa = static_cast<std::size_t>(l.from.frame),
                fb = static_cast<std::size_t>(l.to.frame);
-    const Vec3 a = round_position(P[fa] + R[fa] * vec3(l.from.offset));
-    const Vec3 b = round_position(P[fb] + R[fb] * vec3(l.to.offset));
+    const Vec3 a = round_position(P[fa] + R[fa] * spec_vec3(l.from.offset));
+    const Vec3 b = round_position(P[fb] + R[fb] * spec_vec3(l.to.offset));
     out[k] = link_box(a, b, l.radius + growth_[k], orthonormal(R[fa]));
   }
 }

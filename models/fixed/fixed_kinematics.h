@@ -61,6 +61,7 @@ class FixedKinematics {
   Vec3 round_position(const Vec3& v) const;
 
   const Robot* robot_;
+  bool dh_ = false;  // DH parameters (else URDF origins and axes)
   FixedFormat unit_, position_;
   int table_bits_;
   std::vector<double> table_;  // sin(2 pi j / 2^T), j = 0 .. 2^T, rounded

@@ -24,7 +24,7 @@ class CollisionChecker {
         resolution_(resolution),
         swept_margin_(swept_margin),
         datapath_(datapath, robot),
-        sat_(datapath, robot, obstacles, resolution, swept_margin) {}
+        sat_(datapath_, robot, obstacles, resolution, swept_margin) {}
   virtual ~CollisionChecker() = default;
 
   // True if the robot at q, its link OBBs grown by `margin` on every side, overlaps no obstacle.

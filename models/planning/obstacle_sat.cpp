@@ -2,13 +2,11 @@
 
 #include <algorithm>
 
-#include "models/fixed/config_words.h"
-#include "models/fixed/fixed_kinematics.h"
 #include "models/geometry/sat.h"
 
 namespace scalempa {
 
-ObstacleSat::ObstacleSat(const DatapathConfig& datapath, const Robot& robot,
+ObstacleSat::ObstacleSat(const RobotDatapath& datapath, const Robot& robot,
                          const std::vector<Obb>& obstacles, double resolution, bool swept_margin) {
   if (!datapath.fixed()) return;
   double range = robot.is_drone() ? robot.workspace_side() / 2
@@ -21,14 +19,14 @@ ObstacleSat::ObstacleSat(const DatapathConfig& datapath, const Robot& robot,
   // A check step moves no joint by more than the resolution (plus an ulp, its points being
   // words: RobotDatapath::motion_margin), so its swept margin is at most half the displacement
   // bound of that step on every joint; the kinematics grow each box by its error bound.
-  const double step = resolution + ConfigWords(robot, datapath.bits).ulp();
+  const double step = resolution + datapath.words()->ulp();
   const double margin =
       swept_margin ? 0.5 * robot.displacement_bound(Config::Constant(robot.dof(), step)) : 0;
-  const double growth = FixedKinematics(robot, datapath.bits).max_growth();
+  const double growth = datapath.kinematics()->max_growth();
   range += growth;
   for (const Obb& l : robot.link_obbs(Config::Zero(robot.dof())))
     half = std::max(half, l.half_extents.maxCoeff() + margin + growth);
-  fixed_.emplace(datapath.bits, range, half);
+  fixed_.emplace(datapath.words()->format().bits(), range, half);
 }
 
 bool ObstacleSat::overlap(const Obb& link, const Obb& obstacle) const {

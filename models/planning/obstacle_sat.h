@@ -11,9 +11,9 @@
 #include <optional>
 #include <vector>
 
-#include "models/config/datapath_config.h"
 #include "models/fixed/fixed_sat.h"
 #include "models/geometry/obb.h"
+#include "models/planning/robot_datapath.h"
 #include "models/robot/robot.h"
 
 namespace scalempa {
@@ -21,7 +21,8 @@ namespace scalempa {
 class ObstacleSat {
  public:
   ObstacleSat() = default;  // double precision
-  ObstacleSat(const DatapathConfig& datapath, const Robot& robot, const std::vector<Obb>& obstacles,
+  // `datapath`: the words and kinematics the link boxes come from (double precision if it is).
+  ObstacleSat(const RobotDatapath& datapath, const Robot& robot, const std::vector<Obb>& obstacles,
               double resolution, bool swept_margin);
 
   bool overlap(const Obb& link, const Obb& obstacle) const;

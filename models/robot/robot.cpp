@@ -7,17 +7,10 @@
 #include "models/util/input_error.h"
 
 namespace scalempa {
-namespace {
-
-Vec3 vec3(const std::vector<double>& v) {
-  return Vec3(v[0], v[1], v[2]);
-}
-
-}  // namespace
 
 Eigen::Isometry3d spec_pose(const PoseSpec& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = vec3(p.xyz);
+  t.translation() = spec_vec3(p.xyz);
   // URDF rpy: fixed-axis X (roll), then Y (pitch), then Z (yaw): R = Rz(y) Ry(p) Rx(r).
   t.linear() =
       (Eigen::AngleAxisd(p.rpy[2], Vec3::UnitZ()) * Eigen::AngleAxisd(p.rpy[1], Vec3::UnitY()) *
@@ -87,8 +80,8 @@ Robot Robot::from_spec(const RobotSpec& spec, double workspace_side) {
   const auto f = r.frames(Config::Zero(n));
   double pad = 0;
   for (const LinkSpec& l : spec.links) {
-    pad = std::max(pad, std::sqrt(3.0) * l.radius +
-                            std::max(vec3(l.from.offset).norm(), vec3(l.to.offset).norm()));
+    pad = std::max(pad, std::sqrt(3.0) * l.radius + std::max(spec_vec3(l.from.offset).norm(),
+                                                             spec_vec3(l.to.offset).norm()));
   }
   r.levers_.assign(static_cast<std::size_t>(n), pad);
   for (int i = 0; i < n; ++i) {
@@ -125,7 +118,7 @@ std::vector<Eigen::Isometry3d> Robot::frames(const Config& q) const {
       t = t * Eigen::AngleAxisd(q[i] + j.dh.theta_offset, Vec3::UnitZ()) *
           Eigen::Translation3d(j.dh.a, 0, j.dh.d) * Eigen::AngleAxisd(j.dh.alpha, Vec3::UnitX());
     } else {
-      t = t * spec_pose(j.origin) * Eigen::AngleAxisd(q[i], vec3(j.axis).normalized());
+      t = t * spec_pose(j.origin) * Eigen::AngleAxisd(q[i], spec_vec3(j.axis).normalized());
     }
     f.push_back(t);
   }
@@ -141,8 +134,8 @@ std::vector<std::pair<Vec3, Vec3>> Robot::link_segments(const Config& q) const {
   }
   const auto f = frames(q);
   for (const LinkSpec& l : spec_.links) {
-    segs.emplace_back(f[static_cast<std::size_t>(l.from.frame)] * vec3(l.from.offset),
-                      f[static_cast<std::size_t>(l.to.frame)] * vec3(l.to.offset));
+    segs.emplace_back(f[static_cast<std::size_t>(l.from.frame)] * spec_vec3(l.from.offset),
+                      f[static_cast<std::size_t>(l.to.frame)] * spec_vec3(l.to.offset));
   }
   return segs;
 }
@@ -152,7 +145,7 @@ void Robot::link_obbs(const Config& q, std::vector<Obb>& out) const {
     out.resize(1);
     out[0].center = q.head<3>();
     out[0].rotation = Mat3::Identity();
-    out[0].half_extents = vec3(spec_.body_half_extents);
+    out[0].half_extents = spec_vec3(spec_.body_half_extents);
     return;
   }
   const auto f = frames(q);
@@ -161,7 +154,8 @@ void Robot::link_obbs(const Config& q, std::vector<Obb>& out) const {
     const LinkSpec& l = spec_.links[k];
     const auto& fa = f[static_cast<std::size_t>(l.from.frame)];
     const auto& fb = f[static_cast<std::size_t>(l.to.frame)];
-    out[k] = link_box(fa * vec3(l.from.offset), fb * vec3(l.to.offset), l.radius, fa.linear());
+    out[k] =
+        link_box(fa * spec_vec3(l.from.offset), fb * spec_vec3(l.to.offset), l.radius, fa.linear());
   }
 }
 

@@ -57,6 +57,11 @@ class Robot {
   std::vector<double> levers_;
 };
 
+// A 3-vector of the robot description (an offset, an axis, an xyz) as a Vec3.
+inline Vec3 spec_vec3(const std::vector<double>& v) {
+  return Vec3(v[0], v[1], v[2]);
+}
+
 // A pose of the robot description (URDF xyz and fixed-axis rpy) as a transform.
 Eigen::Isometry3d spec_pose(const PoseSpec& p);
 

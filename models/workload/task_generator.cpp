@@ -9,10 +9,6 @@
 namespace scalempa {
 namespace {
 
-Vec3 vec3(const std::vector<double>& v) {
-  return Vec3(v[0], v[1], v[2]);
-}
-
 Config random_config(const Robot& robot, Rng& rng) {
   Config q(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) q[i] = rng.uniform(robot.lower()[i], robot.upper()[i]);
@@ -21,7 +17,7 @@ Config random_config(const Robot& robot, Rng& rng) {
 
 Vec3 obstacle_size(const EnvironmentSpec& env, int index, Rng& rng) {
   if (!env.blocks.empty()) {
-    return vec3(env.blocks[static_cast<std::size_t>(index) % env.blocks.size()].size);
+    return spec_vec3(env.blocks[static_cast<std::size_t>(index) % env.blocks.size()].size);
   }
   Vec3 s;
   for (int k = 0; k < 3; ++k) s[k] = rng.uniform(env.size_range[0], env.size_range[1]);
@@ -87,8 +83,8 @@ TaskSetting generator_setting(const Robot& robot, const GeneratorOptions& o) {
 Task generate_task(const Robot& robot, const GeneratorOptions& o, int t) {
   const EnvironmentSpec& env = robot.spec().environment;
   Obb keep_out;
-  keep_out.center = vec3(env.keep_out.center);
-  keep_out.half_extents = vec3(env.keep_out.half_extents);
+  keep_out.center = spec_vec3(env.keep_out.center);
+  keep_out.half_extents = spec_vec3(env.keep_out.half_extents);
   const bool has_keep_out = (keep_out.half_extents.array() > 0).all();
   Rng rng(derive_seed(o.seed, static_cast<std::uint64_t>(t)));
   Task task;

@@ -97,15 +97,13 @@ std::vector<BankStats> CollisionCheckModule::rom_reads() const {
   return out;
 }
 
+// Every sine or cosine read from the table is interpolated: one multiply, two additions.
 int CollisionCheckModule::fk_multiplies() const {
-  const bool table = datapath_.kinematics() != nullptr && !ctx_.robot.is_drone();
-  return kinematics_multiplies(ctx_.robot) + (table ? 2 * ctx_.robot.dof() : 0);
+  return kinematics_multiplies(ctx_.robot) + rom_reads_per_point_;
 }
 
 int CollisionCheckModule::fk_additions() const {
-  const bool table = datapath_.kinematics() != nullptr && !ctx_.robot.is_drone();
-  return static_cast<int>(0.75 * kinematics_multiplies(ctx_.robot)) +
-         (table ? 4 * ctx_.robot.dof() : 0);
+  return static_cast<int>(0.75 * kinematics_multiplies(ctx_.robot)) + 2 * rom_reads_per_point_;
 }
 
 ModuleDesign CollisionCheckModule::inventory() const {
@@ -244,8 +242,8 @@ int CollisionCheckModule::point_bits() const {
 
 void CollisionCheckModule::start_task(TaskContext& task) {
   CollisionCheckIf::start_task(task);
-  sat_ = ObstacleSat(ctx_.planner.datapath, ctx_.robot, task.task.obstacles,
-                     ctx_.planner.resolution(), ctx_.planner.swept_margin);
+  sat_ = ObstacleSat(datapath_, ctx_.robot, task.task.obstacles, ctx_.planner.resolution(),
+                     ctx_.planner.swept_margin);
 }
 
 void CollisionCheckModule::load_stage(int unit) {

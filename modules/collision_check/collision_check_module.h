@@ -115,9 +115,9 @@ class CollisionCheckModule : public CollisionCheckIf {
   // would otherwise allocate its link boxes and candidate lists afresh (host time only).
   std::vector<Point> spare_points_;
   int next_motion_ = 0;
-  RobotDatapath datapath_;  // check points and link boxes as the kernel's checker makes them
-  int rom_reads_per_point_;
-  ObstacleSat sat_;  // this task's
+  RobotDatapath datapath_;   // check points and link boxes as the kernel's checker makes them
+  int rom_reads_per_point_;  // sine and cosine reads: 2 D with a fixed datapath, none for a drone
+  ObstacleSat sat_;          // this task's
   ActionCounter::Id check_point_, link_box_, sat_test_;
 };
 

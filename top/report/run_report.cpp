@@ -24,11 +24,10 @@ void add_area_and_power(const RunConfig& config, const Workload& workload, const
   const AreaResult& area = sim.area;
   RunActivity act;
   act.operations = sim.operations;
-  for (const MemoryStats& m : sim.memories) {
-    for (const BankStats& b : m.banks) act.banks.push_back({m.name, b.name, b.reads, b.writes});
-  }
-  for (const MemoryStats& m : sim.rom_banks) {
-    for (const BankStats& b : m.banks) act.banks.push_back({m.name, b.name, b.reads, b.writes});
+  // The memory subsystems' banks and the modules' read-only tables.
+  for (const auto* group : {&sim.memories, &sim.rom_banks}) {
+    for (const MemoryStats& m : *group)
+      for (const BankStats& b : m.banks) act.banks.push_back({m.name, b.name, b.reads, b.writes});
   }
   for (const FifoStats& f : sim.fifos) act.fifos.push_back({f.name, f.writes, f.reads});
   act.cycles = sim.total_cycles;

@@ -183,11 +183,12 @@ SimRunResult Accelerator::collect() const {
     r.units.push_back({u->name(), u->kind(), u->busy_cycles()});
   r.actions = nlohmann::ordered_json::object();
   for (const auto& [name, p] : all_parts()) {
-    r.operations[p->inventory().name].add(p->actions().operations());
+    const std::string module = p->inventory().name;
+    r.operations[module].add(p->actions().operations());
     const nlohmann::ordered_json actions = p->actions().to_json();
     if (!actions.empty()) r.actions[name] = actions;
     const std::vector<BankStats> roms = p->rom_reads();
-    if (!roms.empty()) r.rom_banks.push_back({p->inventory().name, 0, 0, roms, 0});
+    if (!roms.empty()) r.rom_banks.push_back({module, 0, 0, roms, 0});
   }
   for (const PortedMemory* m : built_memories_)
     r.memories.push_back({m->name(), m->ports(), m->latency(), m->banks(), m->queue_cycles()});
