@@ -76,17 +76,22 @@ int run_point(const std::string& dir) {
   argv.push_back("--report");
   argv.push_back(point_report(dir));
 
-  SweepSignals signals;
-  int pipe_fds[2];
-  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error("sweep point: pipe failed");
-  const pid_t pid = spawn_child(argv, -1, pipe_fds[1]);
-  ::close(pipe_fds[1]);
-  const std::string err = drain(pipe_fds[0]);
-  ::close(pipe_fds[0]);
-  const ChildStatus status = wait_child(pid);
-
-  if (status.exit_code == 0 && point_complete(dir)) return 0;
+  std::string err;
+  ChildStatus status;
+  {
+    SweepSignals signals;
+    int pipe_fds[2];
+    if (::pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error("sweep point: pipe failed");
+    const pid_t pid = spawn_child(argv, -1, pipe_fds[1]);
+    ::close(pipe_fds[1]);
+    err = drain(pipe_fds[0]);
+    ::close(pipe_fds[0]);
+    status = wait_child(pid);
+  }
+  // Read once the handlers are back (as for the sweep): a signal that came at any moment is an
+  // interrupted point, even one whose report was already complete (it stays: a rerun finds it).
   if (SweepSignals::received() != 0) return 128 + SweepSignals::received();
+  if (status.exit_code == 0 && point_complete(dir)) return 0;
   if (const int interrupted = interrupted_status(status)) return interrupted;
   std::string why = error_line(err);
   if (why.empty())

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "models/util/atomic_file.h"
@@ -34,8 +35,9 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir_arg,
   int done = distinct - static_cast<int>(todo.size()), failed = 0;
   SweepProgress progress(distinct, done);
 
-  // Installed for the whole loop: a signal now only stops the starting of points.
-  SweepSignals signals;
+  // Installed until the last line is written: a signal now only stops the starting of points.
+  std::optional<SweepSignals> signals;
+  signals.emplace();
   std::map<pid_t, std::string> running;  // pid -> key
   std::size_t next = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, options.jobs));
@@ -72,9 +74,13 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& dir_arg,
     results.write();
     if (options.progress) progress.update(done, failed);
   }
-  outcome.signal = SweepSignals::received();
   outcome.totals = results.write();
   if (options.progress) progress.finish(done, failed);
+  // The signal is read once the handlers are uninstalled, so one that lands after the last
+  // point (while the results are written) still makes this an interrupted sweep; from now on the
+  // program's own handlers end it with the same status.
+  signals.reset();
+  outcome.signal = SweepSignals::received();
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
 }

@@ -21,8 +21,9 @@ struct SweepOptions {
 struct SweepOutcome {
   std::string dir;  // absolute
   SweepTotals totals;
-  int ran = 0;     // points run in this session
-  int signal = 0;  // the signal that interrupted it, 0 if none
+  int ran = 0;  // points run in this session
+  // The signal that interrupted it (at any moment, even after the last point), 0 if none.
+  int signal = 0;
   double seconds = 0;
 };
 
