@@ -58,8 +58,9 @@ const std::map<std::string, Command>& commands() {
       {"compare", {scalempa::cmd_compare, "compare A.json B.json [--json FILE]"}},
       {"sweep",
        {scalempa::cmd_sweep,
-        "sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel] [--ompl-db FILE] "
-        "| sweep collect DIR [--ompl-db FILE] [--baseline POINT]"}},
+        "sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel] "
+        "[--max-array-size N] [--ompl-db FILE] | sweep collect DIR [--ompl-db FILE] [--baseline "
+        "POINT]"}},
   };
   return table;
 }

@@ -72,10 +72,10 @@ TEST(SweepEmit, SlurmScriptMapsTheArrayTaskToItsPoint) {
   const std::string out = tmp.str("out");
   const ProcResult e = scalempa({"sweep", file, "--emit", "slurm", "--out", out});
   ASSERT_EQ(e.exit_code, 0) << e.describe();
-  const std::string script = slurp(out + "/sweep.slurm");
+  const std::string script = slurp(out + "/sweep-1.slurm");
   EXPECT_NE(script.find("\n#SBATCH --array=0-3\n"), std::string::npos) << script;
   EXPECT_NE(script.find(binary() + " sweep point"), std::string::npos) << script;
-  const auto manifest = lines(slurp(out + "/manifest.tsv"));
+  const auto manifest = lines(slurp(out + "/manifest-1.tsv"));
   ASSERT_EQ(manifest.size(), 4u);
   const auto sweep = nlohmann::json::parse(slurp(out + "/sweep.json"));
   for (std::size_t i = 0; i < manifest.size(); ++i) {
@@ -87,7 +87,7 @@ TEST(SweepEmit, SlurmScriptMapsTheArrayTaskToItsPoint) {
       fs::exists(out + "/points/" + sweep["points"][0]["key"].get<std::string>() + "/report.json"));
 
   ::setenv("SLURM_ARRAY_TASK_ID", "0", 1);
-  const ProcResult task = run_process({"/bin/bash", out + "/sweep.slurm"}, timeout(30));
+  const ProcResult task = run_process({"/bin/bash", out + "/sweep-1.slurm"}, timeout(30));
   ::unsetenv("SLURM_ARRAY_TASK_ID");
   ASSERT_EQ(task.exit_code, 0) << task.describe();
   const std::string key0 = sweep["points"][0]["key"].get<std::string>();

@@ -1,5 +1,5 @@
-// scalempa sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel]
-//                [--ompl-db FILE]
+// scalempa sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--ompl-db FILE]
+// scalempa sweep SWEEP.yaml --emit slurm|parallel [--out DIR] [--resume] [--max-array-size N]
 // scalempa sweep collect DIR [--ompl-db FILE] [--baseline POINT]
 // scalempa sweep point DIR/points/KEY
 //
@@ -23,6 +23,7 @@
 #include "top/sweep/sweep_emit.h"
 #include "top/sweep/sweep_ompl_db.h"
 #include "top/sweep/sweep_point.h"
+#include "top/sweep/sweep_points.h"
 #include "top/sweep/sweep_results.h"
 #include "top/sweep/sweep_runner.h"
 #include "top/sweep/sweep_spec.h"
@@ -89,7 +90,8 @@ int cmd_point(int argc, char** argv) {
 int cmd_sweep(int argc, char** argv) {
   if (argc >= 3 && std::string(argv[2]) == "collect") return cmd_collect(argc, argv);
   if (argc >= 3 && std::string(argv[2]) == "point") return cmd_point(argc, argv);
-  const Args args(argc, argv, 2, {"-j", "--out", "--emit", "--ompl-db"}, {"--resume"});
+  const Args args(argc, argv, 2, {"-j", "--out", "--emit", "--ompl-db", "--max-array-size"},
+                  {"--resume"});
   if (args.positional().size() != 1) throw InputError("sweep: expects one sweep file");
   if (!args.sets().empty())
     throw InputError("sweep: --set: give fixed values under set: in the sweep file");
@@ -104,21 +106,39 @@ int cmd_sweep(int argc, char** argv) {
         "collect DIR --ompl-db FILE");
   }
 
+  if (args.has("--max-array-size") && args.get("--emit") != "slurm")
+    throw InputError("--max-array-size: only with --emit slurm");
   if (args.has("--emit")) {
-    const EmitOutcome e = emit_sweep(spec, out, args.get("--emit"), args.has("--resume"));
+    EmitOptions options;
+    options.kind = args.get("--emit");
+    options.resume = args.has("--resume");
+    const long long max_array = args.integer("--max-array-size", kSlurmMaxArraySize);
+    if (max_array < 1 || max_array > kSlurmMaxArraySizeLimit) {
+      throw InputError("--max-array-size " + args.get("--max-array-size") + ": must be 1 to " +
+                       std::to_string(kSlurmMaxArraySizeLimit) + " (Slurm's MaxArraySize)");
+    }
+    options.max_array_size = static_cast<int>(max_array);
+    const EmitOutcome e = emit_sweep(spec, out, options);
     if (e.points == 0) {
       std::cout << "sweep: every point in " << e.dir << " is complete; nothing to run\n";
       return 0;
     }
-    std::cout << "sweep: wrote " << e.script << " for " << e.points << " points";
-    if (e.complete > 0) std::cout << " (" << e.complete << " already complete)";
-    std::cout << "\n";
-    if (args.get("--emit") == "slurm") {
-      std::cout << "  submit: sbatch " << e.script << "\n";
+    const std::string also =
+        e.complete > 0 ? " (" + std::to_string(e.complete) + " already complete)" : "";
+    if (options.kind == "parallel") {
+      std::cout << "sweep: wrote " << e.scripts.front() << " for " << e.points << " points" << also
+                << "\n  run: " << submit_command(e) << "\n";
+    } else if (e.scripts.size() == 1) {
+      std::cout << "sweep: wrote " << e.scripts.front() << " for " << e.points << " points" << also
+                << ", manifest " << e.manifest << "\n  submit: " << submit_command(e) << "\n";
     } else {
-      std::cout << "  run: parallel < " << e.script << "\n";
+      std::cout << "sweep: wrote " << e.scripts.size() << " Slurm scripts for " << e.points
+                << " points" << also << ", arrays of at most " << options.max_array_size
+                << " tasks (Slurm's MaxArraySize; --max-array-size to change): "
+                << e.scripts.front() << " to " << e.scripts.back() << ", manifest " << e.manifest
+                << "\n  submit them all: " << submit_command(e) << "\n";
     }
-    std::cout << "  then: scalempa sweep collect " << e.dir << "\n";
+    std::cout << "  then: scalempa sweep collect " << shell_word(e.dir) << "\n";
     return 0;
   }
 
