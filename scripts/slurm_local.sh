@@ -16,7 +16,8 @@
 #   run-test   start (unless already running), then: a 4-point drone sweep emitted with
 #              `--emit slurm --max-array-size 3` into a folder whose name holds a space and a
 #              quote, on a cluster whose MaxArraySize is 3 (so the sweep is split into two
-#              arrays, and an unsplit array of 4 is refused by sbatch: checked too), submitted
+#              arrays; sbatch is shown to refuse an unsplit array of 4, and the script with its
+#              --output path unquoted), submitted
 #              with sbatch, waited for, collected with `sweep collect`; its results.csv must
 #              equal a local `scalempa sweep` of the same file, host_* columns aside. Stops the
 #              daemons it started. BUILD_DIR (default build) holds the scalempa binary.
@@ -251,6 +252,13 @@ EOF
     die "sbatch accepted --array=0-3 with MaxArraySize=$max_array: the split is not tested"
   fi
   say "sbatch refuses an unsplit array: $(head -n1 "$work/unsplit.txt")"
+  # And the quotes are needed: the same script with the --output path unquoted is refused.
+  awk -v line="#SBATCH --output=$out/slurm-%A_%a.out" \
+    '/^#SBATCH --output=/ { print line; next } { print }' "${scripts[0]}" > "$work/unquoted.slurm"
+  if sbatch --test-only "$work/unquoted.slurm" > "$work/unquoted.txt" 2>&1; then
+    die "sbatch accepted an unquoted --output holding a space: the quoting is not tested"
+  fi
+  say "sbatch refuses the --output path unquoted: $(head -n1 "$work/unquoted.txt")"
   local s id
   for s in "${scripts[@]}"; do
     id="$(sbatch --parsable "$s")"
@@ -275,9 +283,11 @@ EOF
   fi
   say "collecting"
   "$exe" sweep collect "$out" || die "sweep collect: not every point is complete"
-  if ! diff <(without_host "$work/local/results.csv") <(without_host "$out/results.csv"); then
+  without_host "$work/local/results.csv" > "$work/local.csv"
+  without_host "$out/results.csv" > "$work/slurm.csv"
+  (($(wc -l < "$work/local.csv") == 5)) || die "the local sweep's results.csv has not 4 rows"
+  diff "$work/local.csv" "$work/slurm.csv" ||
     die "results.csv of the Slurm run differs from the local sweep's"
-  fi
   say "ok: $(($(wc -l < "$out/results.csv") - 1)) points on Slurm, results.csv equal to the local sweep's (host_* columns aside)"
   if [[ -n "$started" ]]; then stop; fi
   started=""
