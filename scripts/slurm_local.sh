@@ -17,10 +17,10 @@
 #              `--emit slurm --max-array-size 3` into a folder whose name holds a space and a
 #              quote, on a cluster whose MaxArraySize is 3 (so the sweep is split into two
 #              arrays; sbatch is shown to refuse an unsplit array of 4, and the script with its
-#              --output path unquoted), submitted
-#              with sbatch, waited for, collected with `sweep collect`; its results.csv must
-#              equal a local `scalempa sweep` of the same file, host_* columns aside. Stops the
-#              daemons it started. BUILD_DIR (default build) holds the scalempa binary.
+#              --output path unquoted), submitted with sbatch, waited for, collected with
+#              `sweep collect`; its results.csv must equal a local `scalempa sweep` of the same
+#              file, host_* columns aside. Stops the daemons it started. BUILD_DIR (default
+#              build) holds the scalempa binary. About 10 s.
 #
 # Needs Debian's slurm-wlm and munge (apt-get install --no-install-recommends slurm-wlm munge),
 # and root (slurmd starts jobs as their user; munged is run as the munge user when it exists).
