@@ -16,9 +16,10 @@ constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{1} << 30;
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& content) {
+void write_file_atomically(const std::string& path, const std::string& content,
+                           const std::string& flag) {
   OutputFiles out;
-  out.reserve(path);
+  out.reserve(flag, path);
   out.write(path, content);
   out.commit();
 }

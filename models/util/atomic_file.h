@@ -5,8 +5,11 @@
 
 namespace scalempa {
 
-// Writes `content` to `path` atomically. Throws InputError naming the path if it cannot.
-void write_file_atomically(const std::string& path, const std::string& content);
+// Writes `content` to `path` atomically (an OutputFiles of one output: a symbolic link at `path`
+// is followed). Throws InputError naming `flag` (the option that gave the path; empty for a file
+// the program names itself) and the path if it cannot.
+void write_file_atomically(const std::string& path, const std::string& content,
+                           const std::string& flag = "");
 
 // Reads a whole file. Throws InputError naming the path if it cannot be read.
 std::string read_file(const std::string& path);

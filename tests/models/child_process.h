@@ -25,6 +25,9 @@ struct ProcOptions {
   double signal_after_s = -1;  // >= 0: send `signal` this long after the start
   int signal = SIGINT;
   std::string cwd;  // empty: inherit
+  // >= 0: the child's RLIMIT_FSIZE in bytes, with SIGXFSZ ignored (an ignored signal survives
+  // exec), so that a write past it fails with EFBIG as a write to a full disk fails with ENOSPC.
+  long long file_size_limit = -1;
 };
 
 struct ProcResult {
@@ -77,6 +80,12 @@ inline ProcResult run_process(const std::vector<std::string>& argv, const ProcOp
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     signal(SIGPIPE, SIG_DFL);
+    if (o.file_size_limit >= 0) {
+      const rlimit limit{static_cast<rlim_t>(o.file_size_limit),
+                         static_cast<rlim_t>(o.file_size_limit)};
+      if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
+      signal(SIGXFSZ, SIG_IGN);
+    }
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);

@@ -55,6 +55,13 @@ inline ProcResult scalempa(const std::vector<std::string>& args, double timeout_
   return run_process(argv, o);
 }
 
+// `scalempa ARGS` with the process options `o` (a file-size limit, a signal, ...).
+inline ProcResult scalempa(const std::vector<std::string>& args, const ProcOptions& o) {
+  std::vector<std::string> argv{binary()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_process(argv, o);
+}
+
 inline std::string shell_quote(const std::string& s) {
   bool plain = !s.empty();
   for (unsigned char c : s) plain &= std::isalnum(c) || std::strchr("/._-=,:+[]", c) != nullptr;

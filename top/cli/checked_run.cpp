@@ -112,4 +112,15 @@ Workload load_checked_workload(const RunConfig& config, const std::string& tasks
   });
 }
 
+void name_config_inputs(OutputFiles& outputs, const RunConfig& config,
+                        const std::string& tasks_file) {
+  for (const ConfigSource& s : config.sources)
+    outputs.input(s.role == "config" ? "config" : s.role + " file", s.path);
+  if (!tasks_file.empty()) {
+    outputs.input("--tasks", tasks_file);
+  } else {
+    outputs.input("workload.tasks_file", config.workload.tasks_file);
+  }
+}
+
 }  // namespace scalempa

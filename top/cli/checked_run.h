@@ -5,6 +5,7 @@
 #include <string>
 
 #include "models/config/run_config.h"
+#include "models/util/output_files.h"
 #include "models/workload/workload.h"
 
 namespace scalempa {
@@ -17,5 +18,10 @@ RunConfig load_checked_config(const std::string& path, const Overrides& override
 // The robot and the tasks (from `tasks_file`, the config's workload.tasks_file, or generated),
 // with the planning bounds checked for that robot.
 Workload load_checked_workload(const RunConfig& config, const std::string& tasks_file);
+
+// Names the files `config` was loaded from and the task file (`tasks_file`, given by --tasks, or
+// the config's workload.tasks_file) as inputs of `outputs`, so that no output replaces one.
+void name_config_inputs(OutputFiles& outputs, const RunConfig& config,
+                        const std::string& tasks_file);
 
 }  // namespace scalempa

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/output_files.h"
 #include "top/cli/args.h"
 #include "top/cli/bench_planners.h"
 #include "top/cli/commands.h"
@@ -38,6 +38,10 @@ int cmd_bench_planners(int argc, char** argv) {
   const std::vector<std::string> planners =
       parse_planners(args.get("--planners", "tree,grid-serial,grid,ompl"));
   const std::vector<Setting> settings = standard_settings(args.get("--settings", "all"));
+  // Reserved before the runs: a bad path (or --out and --json the same file) fails at once.
+  OutputFiles outputs;
+  if (args.has("--out")) outputs.reserve("--out", args.get("--out"));
+  if (args.has("--json")) outputs.reserve("--json", args.get("--json"));
 
   const std::string host = host_cpu() + ", nproc " + std::to_string(host_threads());
   const std::string build = build_flavour();
@@ -53,14 +57,14 @@ int cmd_bench_planners(int argc, char** argv) {
 
   const std::string table = markdown(results, planners, static_cast<int>(tasks), seed, host, build);
   std::cout << table;
-  if (args.has("--out")) write_file_atomically(args.get("--out"), table);
+  if (args.has("--out")) outputs.write(args.get("--out"), table);
   if (args.has("--json")) {
-    write_file_atomically(
-        args.get("--json"),
-        results_json(results, planners, static_cast<int>(tasks), seed, host, build, total_s)
-                .dump(1) +
-            "\n");
+    outputs.write(args.get("--json"), results_json(results, planners, static_cast<int>(tasks), seed,
+                                                   host, build, total_s)
+                                              .dump(1) +
+                                          "\n");
   }
+  outputs.commit();
   return 0;
 }
 

@@ -21,8 +21,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/output_files.h"
 #include "top/cli/args.h"
 #include "top/cli/certified_tasks.h"
 #include "top/cli/child_runs.h"
@@ -72,6 +72,12 @@ int cmd_bench_resources(int argc, char** argv) {
   const long long jobs = args.integer("-j", 2);
   if (tasks < 1 || tasks > 100000) throw InputError("--tasks: must be from 1 to 100000");
   if (jobs < 1) throw InputError("-j: must be >= 1");
+  // Reserved before the runs: a bad path, --out and --json the same file, or an output that is
+  // the CONFIG fails at once.
+  OutputFiles outputs;
+  outputs.input("CONFIG", config);
+  if (args.has("--out")) outputs.reserve("--out", args.get("--out"));
+  if (args.has("--json")) outputs.reserve("--json", args.get("--json"));
   const std::string who = "bench-resources";
   const std::string exe = self_path(who);
   const ScratchDir scratch(who);
@@ -185,7 +191,7 @@ int cmd_bench_resources(int argc, char** argv) {
           << cell(i, 0, 1) << "; doubling them cuts cycles: " << cuts(i, 0, 1) << "\n";
   }
   std::cout << table.str();
-  if (args.has("--out")) write_file_atomically(args.get("--out"), table.str());
+  if (args.has("--out")) outputs.write(args.get("--out"), table.str());
   if (args.has("--json")) {
     const Json doc = {{"config", config},
                       {"tasks", tasks},
@@ -194,8 +200,9 @@ int cmd_bench_resources(int argc, char** argv) {
                       {"baseline_cycles", base_cycles},
                       {"binding_resource", binding},
                       {"resources", raw}};
-    write_file_atomically(args.get("--json"), doc.dump(1) + "\n");
+    outputs.write(args.get("--json"), doc.dump(1) + "\n");
   }
+  outputs.commit();
   return 0;
 }
 

@@ -28,8 +28,8 @@
 #include <nlohmann/json.hpp>
 
 #include "models/config/run_config.h"
-#include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/output_files.h"
 #include "top/cli/args.h"
 #include "top/cli/certified_tasks.h"
 #include "top/cli/child_runs.h"
@@ -140,6 +140,10 @@ int cmd_bench_sim(int argc, char** argv) {
   std::size_t ref = 0;
   for (std::size_t f = 0; f < factors.size(); ++f)
     if (factors[f] == 1) ref = f;
+  // Reserved before the runs: a bad path (or --out and --json the same file) fails at once.
+  OutputFiles outputs;
+  if (args.has("--out")) outputs.reserve("--out", args.get("--out"));
+  if (args.has("--json")) outputs.reserve("--json", args.get("--json"));
   const std::string who = "bench-sim";
   const std::string exe = self_path(who);
   const ScratchDir scratch(who);
@@ -250,8 +254,9 @@ int cmd_bench_sim(int argc, char** argv) {
   std::string out = table.str();
   if (!factors.empty()) out += "\n" + by_factor.str() + "\n" + verdicts.str();
   std::cout << out;
-  if (args.has("--out")) write_file_atomically(args.get("--out"), out);
-  if (args.has("--json")) write_file_atomically(args.get("--json"), raw.dump(1) + "\n");
+  if (args.has("--out")) outputs.write(args.get("--out"), out);
+  if (args.has("--json")) outputs.write(args.get("--json"), raw.dump(1) + "\n");
+  outputs.commit();
   return 0;
 }
 

@@ -35,7 +35,9 @@ int cmd_compare(int argc, char** argv) {
   if (args.positional().size() != 2) throw InputError("compare: expects two report files, A and B");
   const std::string a_name = args.positional()[0], b_name = args.positional()[1];
   OutputFiles outputs;
-  if (args.has("--json")) outputs.reserve(args.get("--json"));
+  outputs.input("A", a_name);
+  outputs.input("B", b_name);
+  if (args.has("--json")) outputs.reserve("--json", args.get("--json"));
   const ReportComparison c =
       compare_reports(read_report(a_name), read_report(b_name), a_name, b_name);
   if (args.has("--json")) {

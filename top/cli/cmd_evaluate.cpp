@@ -109,9 +109,17 @@ int cmd_evaluate(int argc, char** argv) {
   if (fs::exists(dir) && !fs::is_directory(dir))
     throw InputError("--out " + dir + ": exists and is not a folder");
   fs::create_directories(fs::path(dir) / "tasks");
+  // The database may go into DIR, but not over a file or into a folder the evaluation writes.
   OutputFiles outputs;
+  for (const char* name : {"evaluate.json", "report.md"})
+    outputs.input("the evaluation's", (fs::path(dir) / name).string());
+  for (const char* name : {"tasks", "figures"})
+    outputs.input_folder("the evaluation's", (fs::path(dir) / name).string());
+  for (const EvalPart& part : parts)
+    outputs.input_folder("the evaluation's", (fs::path(dir) / part.name).string());
   const std::string ompl_db = args.get("--ompl-db");
-  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
+  const std::string ompl_db_temporary =
+      args.has("--ompl-db") ? outputs.reserve("--ompl-db", ompl_db) : "";
 
   const auto start = std::chrono::steady_clock::now();
   auto seconds_since = [](std::chrono::steady_clock::time_point t) {
@@ -154,7 +162,8 @@ int cmd_evaluate(int argc, char** argv) {
   if (args.has("--ompl-db")) {
     std::vector<std::string> dirs;
     for (const EvalPart& part : parts) dirs.push_back((fs::path(dir) / part.name).string());
-    const int experiments = write_sweeps_ompl_db(dirs, ompl_db_temporary, ompl_db);
+    const int experiments =
+        write_sweeps_ompl_db(dirs, ompl_db_temporary, outputs.shown_as(ompl_db));
     outputs.commit();
     std::cout << "  OMPL benchmark database: " << ompl_db << " (" << experiments
               << " experiments)\n";

@@ -85,6 +85,7 @@ int cmd_gen_tasks(int argc, char** argv) {
       planner_option == "rrtstar" ? CertifyPlanner::kRrtStar : CertifyPlanner::kRrtConnect;
   // The certifier's budget and planner settings: a run config for this robot.
   PlannerConfig planner_config;
+  OutputFiles outputs;
   if (certifying) {
     const std::string config_path =
         args.get("--config", default_config_dir() + "/" + spec.name + ".yaml");
@@ -96,6 +97,7 @@ int cmd_gen_tasks(int argc, char** argv) {
                        config.robot.name + "', --robot is '" + spec.name + "'");
     }
     planner_config = config.planner;
+    name_config_inputs(outputs, config, "");
   }
   const std::int64_t certify_iterations =
       whole("--certify-iterations", planner_config.max_iterations, 1, 10000000,
@@ -110,8 +112,7 @@ int cmd_gen_tasks(int argc, char** argv) {
   const std::string out = args.required("--out");
 
   const auto t0 = std::chrono::steady_clock::now();
-  OutputFiles outputs;
-  outputs.reserve(out);
+  outputs.reserve("--out", out);
   TaskSet set;
   std::string robot_name;
   std::string certify_summary;  // --certify: printed once the file is written

@@ -22,7 +22,8 @@ int cmd_netlist(int argc, char** argv) {
   // check-config's path: what it rejects, this rejects, with the same line.
   const RunConfig config = load_checked_config(args.positional()[0], overrides);
   OutputFiles outputs;
-  if (args.has("--dot")) outputs.reserve(args.get("--dot"));
+  name_config_inputs(outputs, config, "");
+  if (args.has("--dot")) outputs.reserve("--dot", args.get("--dot"));
   const Workload workload = load_checked_workload(config, "");
   const DesignDescription d = describe_design(config, workload);
   const ArchitectureConfig& a = config.architecture;

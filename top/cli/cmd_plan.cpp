@@ -28,10 +28,12 @@ int cmd_plan(int argc, char** argv) {
   auto planner = make_planner(planner_name, config.planner, workload.robot);
 
   OutputFiles outputs;
-  outputs.reserve(report_path);
-  if (args.has("--csv")) outputs.reserve(args.get("--csv"));
+  name_config_inputs(outputs, config, args.get("--tasks"));
+  outputs.reserve("--report", report_path);
+  if (args.has("--csv")) outputs.reserve("--csv", args.get("--csv"));
   const std::string ompl_db = args.get("--ompl-db");
-  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
+  const std::string ompl_db_temporary =
+      args.has("--ompl-db") ? outputs.reserve("--ompl-db", ompl_db) : "";
   PlanOptions options;
   options.nn_check = args.has("--nn-check");
   options.record_batches = args.has("--csv");
@@ -48,7 +50,8 @@ int cmd_plan(int argc, char** argv) {
   if (args.has("--csv")) outputs.write(args.get("--csv"), batch_csv(results));
   outputs.write(report_path, json_text(report, 1));
   if (args.has("--ompl-db"))
-    write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report), ompl_db);
+    write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report),
+                  outputs.shown_as(ompl_db));
   outputs.commit();
   std::cout << plan_summary_text(report) << "  report: " << report_path << "\n";
   if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";

@@ -59,14 +59,20 @@ int cmd_run(int argc, char** argv) {
   const Workload workload = load_checked_workload(config, args.get("--tasks"));
 
   // Every output is reserved before the simulation, so a bad path fails now, not after it.
+  // No output may be an input, or another output, as a file (not merely as a spelling).
   OutputFiles outputs;
-  outputs.reserve(report_path);
-  if (args.has("--trace")) outputs.reserve(args.get("--trace"));
+  name_config_inputs(outputs, config, args.get("--tasks"));
+  outputs.reserve("--report", report_path);
+  if (args.has("--trace")) outputs.reserve("--trace", args.get("--trace"));
   const std::string ompl_db = args.get("--ompl-db");
-  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
+  const std::string ompl_db_temporary =
+      args.has("--ompl-db") ? outputs.reserve("--ompl-db", ompl_db) : "";
   SimOptions options;
-  // SystemC writes the VCD itself, into the reserved temporary (it appends ".vcd" to the name).
-  if (args.has("--vcd")) options.vcd_path = outputs.reserve(args.get("--vcd"), ".vcd");
+  // SystemC's tracer writes the VCD into the reserved temporary (simulate() checks its writes).
+  if (args.has("--vcd")) {
+    options.vcd_path = outputs.reserve("--vcd", args.get("--vcd"));
+    options.vcd_shown_as = outputs.shown_as(args.get("--vcd"));
+  }
   Progress progress("run", static_cast<int>(workload.tasks.tasks.size()));
   options.on_task_done = [&progress](int done) { progress.update(done); };
 
@@ -83,7 +89,8 @@ int cmd_run(int argc, char** argv) {
     outputs.write(args.get("--trace"), json_text(trace.to_json(config.architecture.clock_mhz)));
   outputs.write(report_path, json_text(report, 1));
   if (args.has("--ompl-db"))
-    write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report), ompl_db);
+    write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report),
+                  outputs.shown_as(ompl_db));
   outputs.commit();
   std::cout << run_summary_text(report) << "  report: " << report_path << "\n";
   if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";

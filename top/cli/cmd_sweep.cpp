@@ -13,6 +13,7 @@
 // top/sweep/sweep_baseline.h).
 #include <csignal>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "models/util/input_error.h"
@@ -37,10 +38,21 @@ std::string totals_text(const SweepTotals& t) {
   return s;
 }
 
+// The files of the sweep folder `dir` (sweep_dir.h) as inputs of `outputs`: an output named
+// among them (an --ompl-db of DIR/results.csv) would be overwritten by the sweep, or overwrite it.
+void name_sweep_files(OutputFiles& outputs, const std::string& dir) {
+  namespace fs = std::filesystem;
+  for (const char* name : {"sweep.json", "results.csv", "results.md", "baseline.csv", "baseline.md",
+                           "manifest.tsv", "jobs.txt", "sweep.slurm"}) {
+    outputs.input("the sweep folder's", (fs::path(dir) / name).string());
+  }
+  outputs.input_folder("the sweep folder's", (fs::path(dir) / "points").string());
+}
+
 // The database of the sweep folder `dir` into the reserved output `file`, and its line.
 void write_db(OutputFiles& outputs, const std::string& temporary, const std::string& dir,
               const std::string& file) {
-  const int experiments = write_sweep_ompl_db(dir, temporary, file);
+  const int experiments = write_sweep_ompl_db(dir, temporary, outputs.shown_as(file));
   outputs.commit();
   std::cout << "  OMPL benchmark database: " << file << " (" << experiments << " experiment"
             << (experiments == 1 ? "" : "s") << ")\n";
@@ -52,8 +64,10 @@ int cmd_collect(int argc, char** argv) {
     throw InputError("sweep collect: expects one sweep folder");
   const std::string dir = args.positional()[0];
   OutputFiles outputs;
+  name_sweep_files(outputs, dir);
   const std::string ompl_db = args.get("--ompl-db");
-  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
+  const std::string ompl_db_temporary =
+      args.has("--ompl-db") ? outputs.reserve("--ompl-db", ompl_db) : "";
   const SweepTotals t = collect(dir);
   if (args.has("--baseline")) write_baseline_comparison(dir, args.get("--baseline"));
   std::cout << "sweep collect: " << totals_text(t) << "\n  results: " << dir << "/results.csv, "
@@ -124,8 +138,13 @@ int cmd_sweep(int argc, char** argv) {
 
   // Reserved before any point runs: a bad path is exit 2 with nothing run.
   OutputFiles outputs;
+  outputs.input("SWEEP", args.positional()[0]);
+  outputs.input("the sweep's base config", spec.base);
+  outputs.input("the sweep's task file", spec.tasks);
+  name_sweep_files(outputs, out);
   const std::string ompl_db = args.get("--ompl-db");
-  const std::string ompl_db_temporary = args.has("--ompl-db") ? outputs.reserve(ompl_db) : "";
+  const std::string ompl_db_temporary =
+      args.has("--ompl-db") ? outputs.reserve("--ompl-db", ompl_db) : "";
   SweepOptions options;
   options.jobs = static_cast<int>(jobs);
   options.resume = args.has("--resume");

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 #include "memories/memory_factory.h"
 #include "models/grid/hash_grid.h"
 #include "models/power/datapath_widths.h"
 #include "models/util/input_error.h"
+#include "models/util/piped_file.h"
 
 namespace scalempa {
 
@@ -250,16 +252,22 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
   }
   top->on_task_done = options.on_task_done;
   sc_core::sc_trace_file* vcd = nullptr;
+  std::optional<PipedFile> vcd_file;
   if (!options.vcd_path.empty()) {
-    std::string base = options.vcd_path;
-    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0)
-      base.resize(base.size() - 4);
-    vcd = sc_core::sc_create_vcd_trace_file(base.c_str());
+    // SystemC's tracer never checks its writes: it writes into a pipe (through a link named as
+    // it wants, with ".vcd" appended), and the pipe is copied into the file with checked writes.
+    const std::string link = options.vcd_path + ".pipe";
+    vcd_file.emplace(options.vcd_path, link + ".vcd",
+                     options.vcd_shown_as.empty() ? options.vcd_path : options.vcd_shown_as);
+    vcd = sc_core::sc_create_vcd_trace_file(link.c_str());
     vcd->set_time_unit(1, sc_core::SC_NS);
     top->trace_signals(vcd);
   }
   sc_core::sc_start();
-  if (vcd) sc_core::sc_close_vcd_trace_file(vcd);
+  if (vcd) {
+    sc_core::sc_close_vcd_trace_file(vcd);
+    vcd_file->finish();
+  }
   SimRunResult r = top->collect();
   r.area = std::move(area);
   if (!top->finished()) {

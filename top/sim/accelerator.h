@@ -126,7 +126,8 @@ class Accelerator : public sc_core::sc_module {
 };
 
 struct SimOptions {
-  std::string vcd_path;  // empty: no VCD
+  std::string vcd_path;      // the VCD file, every write checked (empty: no VCD)
+  std::string vcd_shown_as;  // how an error line names it (empty: vcd_path)
   // Called after each task with the number of tasks done (progress reports).
   std::function<void(int)> on_task_done;
   // The variants to build from; null: builtin_variants().
