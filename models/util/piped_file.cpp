@@ -57,26 +57,26 @@ void copy_pipe(const std::shared_ptr<PipedFile::Copy>& c) {
 
 PipedFile::PipedFile(const std::string& destination, const std::string& link, std::string shown_as)
     : link_(link), shown_as_(std::move(shown_as)), copy_(std::make_shared<Copy>()) {
-  const auto fail = [this](const std::string& what) {
-    throw InputError(shown_as_ + ": " + what + ": " + std::strerror(errno));
+  // Closes what is open, removes the link if made, and throws naming `what` and errno.
+  const auto fail = [&](const std::string& what, bool linked) {
+    const std::string reason = std::strerror(errno);
+    if (linked) ::unlink(link.c_str());
+    for (int fd : {copy_->file, copy_->read_end, write_end_})
+      if (fd >= 0) ::close(fd);
+    throw InputError(shown_as_ + ": " + what + ": " + reason);
   };
   copy_->file = ::open(destination.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (copy_->file < 0) fail("cannot open for writing");
+  if (copy_->file < 0) fail("cannot open for writing", false);
   int ends[2];
-  if (::pipe2(ends, O_CLOEXEC) != 0) {
-    ::close(copy_->file);
-    fail("cannot make a pipe");
-  }
+  if (::pipe2(ends, O_CLOEXEC) != 0) fail("cannot make a pipe", false);
   copy_->read_end = ends[0];
   write_end_ = ends[1];
-  if (::symlink(("/proc/self/fd/" + std::to_string(write_end_)).c_str(), link.c_str()) != 0) {
-    const int e = errno;
-    ::close(copy_->file);
-    ::close(copy_->read_end);
-    ::close(write_end_);
-    errno = e;
-    fail("cannot make the link " + link);
-  }
+  if (::symlink(("/proc/self/fd/" + std::to_string(write_end_)).c_str(), link.c_str()) != 0)
+    fail("cannot make the link " + link, false);
+  // The writer will open the link: it must reach the pipe (it does not without /proc).
+  const int probe = ::open(link.c_str(), O_WRONLY | O_CLOEXEC);
+  if (probe < 0) fail("cannot reach a pipe through " + link, true);
+  ::close(probe);
   // Started with the signals blocked, so the handler that removes the outputs runs on the main
   // thread only.
   SignalsBlocked blocked;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "models/config/resolve_config.h"
 #include "models/util/input_error.h"
 #include "models/util/output_files.h"
 #include "top/cli/args.h"
@@ -40,6 +41,7 @@ int cmd_bench_planners(int argc, char** argv) {
   const std::vector<Setting> settings = standard_settings(args.get("--settings", "all"));
   // Reserved before the runs: a bad path (or --out and --json the same file) fails at once.
   OutputFiles outputs;
+  outputs.input_folder("the config folder", default_config_dir());  // the robots' files
   if (args.has("--out")) outputs.reserve("--out", args.get("--out"));
   if (args.has("--json")) outputs.reserve("--json", args.get("--json"));
 

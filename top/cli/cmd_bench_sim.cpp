@@ -142,6 +142,7 @@ int cmd_bench_sim(int argc, char** argv) {
     if (factors[f] == 1) ref = f;
   // Reserved before the runs: a bad path (or --out and --json the same file) fails at once.
   OutputFiles outputs;
+  outputs.input_folder("the config folder", default_config_dir());  // the runs' configs
   if (args.has("--out")) outputs.reserve("--out", args.get("--out"));
   if (args.has("--json")) outputs.reserve("--json", args.get("--json"));
   const std::string who = "bench-sim";
