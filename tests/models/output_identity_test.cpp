@@ -112,6 +112,10 @@ TEST_F(OutputIdentity, TheSweepFolderIsNoPlaceForTheDatabase) {
                  {"--ompl-db", "results.csv"}, {}, made);
   expect_refused({"sweep", "collect", path("s"), "--ompl-db", path("s/points/k/report.json")},
                  {"--ompl-db", "points"}, {}, made);
+  // An earlier emission's manifest, which queued array tasks still read.
+  dir_->write("s/manifest-2.tsv", "0\tk\n");
+  expect_refused({"sweep", "collect", path("s"), "--ompl-db", path("s/manifest-2.tsv")},
+                 {"--ompl-db", "manifest-2.tsv"}, {{"s/manifest-2.tsv", "0\tk\n"}}, made);
 }
 
 TEST_F(OutputIdentity, BenchOutputsAreComparedBeforeAnyRun) {

@@ -42,9 +42,21 @@ std::string totals_text(const SweepTotals& t) {
 // among them (an --ompl-db of DIR/results.csv) would be overwritten by the sweep, or overwrite it.
 void name_sweep_files(OutputFiles& outputs, const std::string& dir) {
   namespace fs = std::filesystem;
-  for (const char* name : {"sweep.json", "results.csv", "results.md", "baseline.csv", "baseline.md",
-                           "manifest.tsv", "jobs.txt", "sweep.slurm"}) {
+  for (const char* name :
+       {"sweep.json", "results.csv", "results.md", "baseline.csv", "baseline.md", "jobs.txt"}) {
     outputs.input("the sweep folder's", (fs::path(dir) / name).string());
+  }
+  // The manifests and Slurm scripts of earlier emissions (numbered), which queued jobs read.
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const auto is = [&name](const std::string& head, const std::string& tail) {
+      return name.size() >= head.size() + tail.size() && name.compare(0, head.size(), head) == 0 &&
+             name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    if (is("manifest", ".tsv") || is("sweep", ".slurm"))
+      outputs.input("the sweep folder's", it->path().string());
   }
   outputs.input_folder("the sweep folder's", (fs::path(dir) / "points").string());
 }
