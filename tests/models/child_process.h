@@ -25,6 +25,9 @@ struct ProcOptions {
   double signal_after_s = -1;  // >= 0: send `signal` this long after the start
   int signal = SIGINT;
   std::string cwd;  // empty: inherit
+  // RLIMIT_FSIZE of the child, SIGXFSZ ignored: a write past it fails with EFBIG, as on a full
+  // disk (no root, no small file system needed).
+  rlim_t file_size_limit = RLIM_INFINITY;
 };
 
 struct ProcResult {
@@ -77,6 +80,11 @@ inline ProcResult run_process(const std::vector<std::string>& argv, const ProcOp
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     signal(SIGPIPE, SIG_DFL);
+    if (o.file_size_limit != RLIM_INFINITY) {
+      signal(SIGXFSZ, SIG_IGN);  // ignored signals stay ignored across exec
+      const rlimit limit{o.file_size_limit, o.file_size_limit};
+      if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
+    }
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);

@@ -13,6 +13,7 @@
 // Everything here is in a named namespace, not an anonymous one: the three test files share one
 // Fuzz fixture class (GoogleTest requires one class per suite) and one tally, and the generators
 // are defined once in the fuzz_*.cpp files beside this header.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -35,11 +36,20 @@ using Json = nlohmann::ordered_json;
 inline const std::uint64_t kSeed =
     std::getenv("SCALEMPA_FUZZ_SEED") ? std::strtoull(std::getenv("SCALEMPA_FUZZ_SEED"), nullptr, 0)
                                       : 0x5CA1E3A8u;
-constexpr int kConfigCases = 1800;
-constexpr int kTaskCases = 700;
-constexpr int kCommandCases = 300;      // each one or two processes (run/plan + check-config)
-constexpr double kCaseTimeout = 10;     // in process, seconds per case
-constexpr double kCommandTimeout = 20;  // per whole command
+// SCALEMPA_FUZZ_SCALE=K runs K times as many cases of every kind (a campaign by hand: K = 10 is
+// about 30,000 cases and 20 minutes on 2 cores); the suite runs K = 1.
+inline const int kScale = std::getenv("SCALEMPA_FUZZ_SCALE")
+                              ? std::max(1, std::atoi(std::getenv("SCALEMPA_FUZZ_SCALE")))
+                              : 1;
+inline const int kConfigCases = 1800 * kScale;
+inline const int kTaskCases = 700 * kScale;
+inline const int kCommandCases =
+    300 * kScale;  // each one or two processes (run/plan + check-config)
+inline const int kHostileCases = 160 * kScale;  // fuzz_hostile_test.cpp, one or two processes each
+constexpr double kCaseTimeout = 10;             // in process, seconds per case
+constexpr double kCommandTimeout = 20;          // per whole command
+// A whole command must end within this, whatever its input (a hang is a failure, not a slow case).
+constexpr double kHostileTimeout = 30;
 
 inline const char* const kRobots[] = {"drone", "viperx300", "rozum", "baxter"};
 
@@ -105,6 +115,22 @@ std::string plausible_value(Rng& rng, const std::string& key, const Json& resolv
 
 std::string mutate_value(Rng& rng, const std::string& key, const Json& resolved,
                          const std::vector<std::string>& raws);
+
+// ---- hostile inputs (fuzz_hostile_inputs.cpp) -----------------------------------------------
+
+struct HostileText {
+  std::string text, desc;
+};
+
+// A YAML value (flow, or block lines starting with a newline, to follow `key:`) that loops,
+// explodes when expanded or nests deep.
+HostileText yaml_bomb(Rng& rng);
+// A JSON document nested deep.
+HostileText json_bomb(Rng& rng);
+// --set KEY=VALUE settings that multiply the work or memory of a run.
+std::vector<std::string> growth_sets(Rng& rng);
+// A --set value no key can mean: empty, not UTF-8, huge, several lines.
+HostileText hostile_value(Rng& rng);
 
 // ---- the in-process check (fuzz_isolation.cpp) ----------------------------------------------
 
