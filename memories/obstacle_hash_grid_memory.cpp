@@ -14,9 +14,12 @@ void ObstacleHashGridMemory::start_task(TaskContext& task) {
   HardwarePart::start_task(task);
   const auto& cfg = ctx_.planner.obstacle_grid;
   const double cell = obstacle_cell_side(ctx_.robot, task.task.obstacles, cfg);
-  grid_ =
-      std::make_unique<ObstacleGrid>(task.task.obstacles, cfg, cell, ctx_.planner.features.hashing);
-  if (!grid_->ok()) task.kernel.report_memory_full();
+  grid_ = std::make_unique<ObstacleGrid>(task.task.obstacles, cfg, cell,
+                                         ctx_.planner.features.hashing, task.kernel.deadline());
+  if (grid_->timed_out())
+    task.kernel.report_time_limit();
+  else if (!grid_->ok())
+    task.kernel.report_memory_full();
 }
 
 void ObstacleHashGridMemory::finish_task(PlanStats& stats) const {

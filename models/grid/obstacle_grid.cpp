@@ -35,6 +35,16 @@ void for_each_cell(const CellKey& lo, const CellKey& hi, F&& f) {
         if (!f(c)) return;
 }
 
+// Cells visited between two looks at the deadline: a look costs a clock read, a cell a few
+// nanoseconds to a hash insert.
+constexpr std::int64_t kCellsPerDeadlineCheck = 1 << 14;
+
+double cell_count(const CellKey& lo, const CellKey& hi) {
+  double n = 1;
+  for (int i = 0; i < 3; ++i) n *= static_cast<double>(hi[i]) - lo[i] + 1;
+  return n;
+}
+
 }  // namespace
 
 ObbCellTest::ObbCellTest(const Obb& box, double side) : center_(box.center), side_(side) {
@@ -98,8 +108,21 @@ double obstacle_cell_side(const Robot& robot, const std::vector<Obb>& obstacles,
   return cell;
 }
 
+ObstacleGridExtent obstacle_grid_extent(const std::vector<Obb>& obstacles, double cell) {
+  ObstacleGridExtent e;
+  if (obstacles.empty()) return e;
+  Aabb all = obstacles.front().aabb();
+  for (const Obb& o : obstacles) {
+    const Aabb box = o.aabb();
+    all = all.merged(box);
+    e.obstacle_cells += cell_count(cell3(box.min, cell), cell3(box.max, cell));
+  }
+  e.bounding_cells = cell_count(cell3(all.min, cell), cell3(all.max, cell));
+  return e;
+}
+
 ObstacleGrid::ObstacleGrid(const std::vector<Obb>& obstacles, const ObstacleGridConfig& config,
-                           double cell, bool hashing)
+                           double cell, bool hashing, const Deadline& deadline)
     : config_(config), cell_(cell), obb_test_(config.cell_test == "obb") {
   linked_ = std::make_unique<LinkedMemory>(config.linked_chunks, config.chunk_capacity);
   if (hashing) {
@@ -109,12 +132,19 @@ ObstacleGrid::ObstacleGrid(const std::vector<Obb>& obstacles, const ObstacleGrid
     store_ = std::make_unique<DenseCellStore>();
   }
   // Cells are visited one at a time, so a huge obstacle fills the memory (ok() false) rather than
-  // a list of its cells.
+  // a list of its cells; the deadline is looked at every kCellsPerDeadlineCheck cells, so cells
+  // the OBB test rejects by the billion cannot run past the task's time limit either.
+  std::int64_t visited = 0;
   for (std::size_t k = 0; k < obstacles.size() && ok_; ++k) {
     const Aabb box = obstacles[k].aabb();
     bounds_ = k == 0 ? box : bounds_.merged(box);
     const ObbCellTest test(obstacles[k], cell_);
     for_each_cell(cell3(box.min, cell_), cell3(box.max, cell_), [&](const CellKey& c) {
+      if (++visited % kCellsPerDeadlineCheck == 0 && deadline.passed()) {
+        timed_out_ = true;
+        ok_ = false;
+        return false;
+      }
       if (obb_test_ && !test.meets(c)) return true;
       if (store_->insert(c, static_cast<std::uint32_t>(k), nullptr) != InsertStatus::kOk) {
         ok_ = false;

@@ -10,6 +10,7 @@
 #include "models/grid/cell_store.h"
 #include "models/grid/multires_grid.h"
 #include "models/robot/robot.h"
+#include "models/util/deadline.h"
 
 namespace scalempa {
 
@@ -18,11 +19,14 @@ inline constexpr double kEnumerationBudget = 1 << 16;
 
 class ObstacleGrid {
  public:
+  // Building stops at `deadline` (the task's time limit): timed_out() is then true and ok() false.
   ObstacleGrid(const std::vector<Obb>& obstacles, const ObstacleGridConfig& config, double cell,
-               bool hashing);
+               bool hashing, const Deadline& deadline = {});
 
-  // False if the Grid or Linked Memory filled up while the obstacles were stored.
+  // False if the Grid or Linked Memory filled up while the obstacles were stored, or the
+  // deadline passed first.
   bool ok() const { return ok_; }
+  bool timed_out() const { return timed_out_; }
   double cell() const { return cell_; }
   // The cells `box` overlaps within the obstacles' bounding box (cells outside it are empty), x
   // fastest. A box over more than kEnumerationBudget cells gets only its occupied cells, in the
@@ -53,7 +57,17 @@ class ObstacleGrid {
   std::vector<CellKey> occupied_;  // every cell holding an obstacle, z slowest, x fastest
   bool obb_test_;
   bool ok_ = true;
+  bool timed_out_ = false;
 };
+
+// What storing obstacles at a cell side takes, known before a grid is built: the cells of their
+// bounding box (the entries of the dense grid, one per cell) and the sum of the cells of each
+// one's AABB (what the constructor visits, and an upper bound on the IDs it stores).
+struct ObstacleGridExtent {
+  double bounding_cells = 0;
+  double obstacle_cells = 0;
+};
+ObstacleGridExtent obstacle_grid_extent(const std::vector<Obb>& obstacles, double cell);
 
 // The cell side: `config.cell` if set, otherwise (the paper, Sec. III-A: "approximately matching
 // robot OBB dimensions"): the robot's OBB size (the largest full extent of its link OBBs at q = 0:

@@ -46,6 +46,9 @@ class CollisionChecker {
   double resolution() const { return resolution_; }
   // False if the checker could not be built (its grid memory is full); the task cannot be planned.
   virtual bool ready() const { return true; }
+  // True if building it ran into the task's time limit (then not ready(): the task ends
+  // `time_limit`, not `memory_full`).
+  virtual bool timed_out() const { return false; }
   // Memory figures for the report (grid checkers).
   virtual void finish(PlanStats& /*stats*/) const {}
 

@@ -26,12 +26,13 @@ std::unique_ptr<Planner> make_grid_planner(const PlannerConfig& config, const Ro
     }
     return std::make_unique<BruteForceIndex>(tree);
   };
-  CheckerFactory checker =
-      [&robot, config](const std::vector<Obb>& obstacles) -> std::unique_ptr<CollisionChecker> {
+  CheckerFactory checker = [&robot, config](
+                               const std::vector<Obb>& obstacles,
+                               const Deadline& deadline) -> std::unique_ptr<CollisionChecker> {
     // The pre-filter the Collision Check variant follows (models/config/collision_filter_kind.h).
     switch (config.features.filter()) {
       case CollisionFilterKind::kGrid:
-        return std::make_unique<GridChecker>(robot, obstacles, config);
+        return std::make_unique<GridChecker>(robot, obstacles, config, deadline);
       case CollisionFilterKind::kMbrTree:
         return std::make_unique<MbrTreeChecker>(robot, obstacles, config);
       case CollisionFilterKind::kBrute:

@@ -24,7 +24,7 @@ std::unique_ptr<Planner> sequential_rrt(const PlannerConfig& c, const Robot& rob
   const bool swept = c.swept_margin;
   return std::make_unique<RrtStarPlanner>(
       c, robot, 1, [](const ExplorationTree& t) { return std::make_unique<Index>(t); },
-      [&robot, res, swept](const std::vector<Obb>& obs) {
+      [&robot, res, swept](const std::vector<Obb>& obs, const Deadline&) {
         return std::make_unique<Checker>(robot, obs, res, swept);
       });
 }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "models/grid/obstacle_grid.h"
 #include "models/util/input_error.h"
 #include "models/util/number_text.h"
 
@@ -43,6 +45,29 @@ void check_planning_bounds(const PlannerConfig& p, const Robot& robot) {
     throw KeyError(key, "check points every " + number_text(p.resolution()) + " on motions up to " +
                             number_text(longest) + " long are more than " +
                             number_text(kMaxCheckPoints) + " per motion");
+  }
+}
+
+void check_obstacle_grid_bounds(const PlannerConfig& p, const Robot& robot, const Task& task) {
+  const ObstacleGridConfig& g = p.obstacle_grid;
+  const double cell = obstacle_cell_side(robot, task.obstacles, g);
+  const ObstacleGridExtent e = obstacle_grid_extent(task.obstacles, cell);
+  const std::string at = "task " + std::to_string(task.id) + ": obstacle-grid cells of " +
+                         number_text(cell) + (g.cell > 0 ? "" : " (automatic)");
+  const char* cell_key = "planner.obstacle_grid.cell";
+  if (!p.features.hashing && e.bounding_cells > kMaxDenseGridCells) {
+    throw KeyError(g.cell > 0 ? cell_key : "planner.features.hashing",
+                   at + " make a dense grid (planner.features.hashing false) of " +
+                       number_text(e.bounding_cells) + " cells over the obstacles' bounding box, " +
+                       "more than " + std::to_string(static_cast<long long>(kMaxDenseGridCells)) +
+                       "; raise planner.obstacle_grid.cell or set planner.features.hashing true");
+  }
+  if (e.obstacle_cells > kMaxObstacleGridCells) {
+    throw KeyError(cell_key, at + " put the obstacles' AABBs over " +
+                                 number_text(e.obstacle_cells) + " cells, more than " +
+                                 std::to_string(static_cast<long long>(kMaxObstacleGridCells)) +
+                                 " for the grid to visit; raise planner.obstacle_grid.cell " +
+                                 "(0: automatic)");
   }
 }
 

@@ -47,14 +47,9 @@ RrtKernel::RrtKernel(const PlannerConfig& config, const Robot& robot, const Task
       filter_cell_(config.node_grid.cell(config.stride)),
       depth_(std::max(1, config.speculation_depth)),
       reexecute_(config.reexecute_stale),
-      capacity_(config.tree_capacity) {
+      capacity_(config.tree_capacity),
+      deadline_(config.time_limit_s) {
   tree_.add(task_.start, -1, 0);
-  if (config.time_limit_s > 0) {
-    has_deadline_ = true;
-    deadline_ = std::chrono::steady_clock::now() +
-                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                    std::chrono::duration<double>(config.time_limit_s));
-  }
 }
 
 // The samples of every batch begun: with speculation a begun batch may not have drawn yet, but
@@ -67,7 +62,7 @@ std::int64_t RrtKernel::samples_begun() const {
 bool RrtKernel::finished() const {
   const std::int64_t samples = samples_begun();
   if (memory_full_ || samples >= config_.max_iterations || timed_out_) return true;
-  if (has_deadline_ && std::chrono::steady_clock::now() >= deadline_) {
+  if (deadline_.passed()) {
     timed_out_ = true;
     return true;
   }

@@ -51,7 +51,6 @@
 // rewire. D = 1 is the barrier: every batch sees every earlier commit. finished() counts the
 // samples of every batch begun, and a first solution is stamped with that count, so neither
 // depends on when a front's samples are actually drawn.
-#include <chrono>
 #include <deque>
 #include <functional>
 #include <optional>
@@ -63,6 +62,7 @@
 #include "models/planning/plan_stats.h"
 #include "models/planning/planner.h"
 #include "models/planning/sample_stream.h"
+#include "models/util/deadline.h"
 
 namespace scalempa {
 
@@ -113,6 +113,10 @@ class RrtKernel {
   bool finished() const;
   bool memory_full() const { return memory_full_; }
   void report_memory_full() { memory_full_ = true; }
+  // The task's time limit, set when the kernel was made: the grids built for the task stop at it
+  // too, and then report it here (the task ends `time_limit`).
+  const Deadline& deadline() const { return deadline_; }
+  void report_time_limit() { timed_out_ = true; }
 
   // Front. Starts the next batch (called once batch - D is committed, before any of its
   // lookups): its view, r_near from the tree size.
@@ -196,8 +200,7 @@ class RrtKernel {
   std::int64_t rewired_batch_ = -1;
   std::int64_t first_solution_ = -1;
   bool memory_full_ = false;
-  std::chrono::steady_clock::time_point deadline_;
-  bool has_deadline_ = false;
+  Deadline deadline_;
   mutable bool timed_out_ = false;
 };
 

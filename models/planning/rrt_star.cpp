@@ -34,9 +34,12 @@ PlanResult RrtStarPlanner::plan(const Task& task, const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanStats st;
   RrtKernel k(config_, robot_, task, batch_size_, st);
-  std::unique_ptr<CollisionChecker> checker = make_checker_(task.obstacles);
+  std::unique_ptr<CollisionChecker> checker = make_checker_(task.obstacles, k.deadline());
   std::unique_ptr<NeighborIndex> index = make_index_(k.tree());
-  if (!checker->ready() || !index->insert(0, st)) k.report_memory_full();
+  if (checker->timed_out())
+    k.report_time_limit();
+  else if (!checker->ready() || !index->insert(0, st))
+    k.report_memory_full();
   const MotionCheck free = [&](const Config& a, const Config& b) {
     return checker->motion_free(a, b, st);
   };

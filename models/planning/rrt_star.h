@@ -8,12 +8,14 @@
 #include "models/planning/collision_checker.h"
 #include "models/planning/neighbor_index.h"
 #include "models/planning/planner.h"
+#include "models/util/deadline.h"
 
 namespace scalempa {
 
 using IndexFactory = std::function<std::unique_ptr<NeighborIndex>(const ExplorationTree&)>;
-using CheckerFactory =
-    std::function<std::unique_ptr<CollisionChecker>(const std::vector<Obb>& obstacles)>;
+// A checker for a task's obstacles; what it builds stops at the task's deadline.
+using CheckerFactory = std::function<std::unique_ptr<CollisionChecker>(
+    const std::vector<Obb>& obstacles, const Deadline& deadline)>;
 
 class RrtStarPlanner : public Planner {
  public:

@@ -12,10 +12,11 @@ constexpr std::size_t kCachedReads = 256;
 }  // namespace
 
 GridChecker::GridChecker(const Robot& robot, const std::vector<Obb>& obstacles,
-                         const PlannerConfig& config)
+                         const PlannerConfig& config, const Deadline& deadline)
     : CollisionChecker(robot, obstacles, config.resolution(), config.swept_margin, config.datapath),
       grid_(obstacles, config.obstacle_grid,
-            obstacle_cell_side(robot, obstacles, config.obstacle_grid), config.features.hashing),
+            obstacle_cell_side(robot, obstacles, config.obstacle_grid), config.features.hashing,
+            deadline),
       reads_(kCachedReads),
       seen_(obstacles.size(), 0) {
   if (config.obstacle_grid.aabb_test)

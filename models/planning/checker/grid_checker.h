@@ -14,9 +14,11 @@ std::int64_t keep_aabb_meeting(const std::vector<Aabb>& obstacle_boxes, const Aa
 
 class GridChecker : public CollisionChecker {
  public:
-  GridChecker(const Robot& robot, const std::vector<Obb>& obstacles, const PlannerConfig& config);
+  GridChecker(const Robot& robot, const std::vector<Obb>& obstacles, const PlannerConfig& config,
+              const Deadline& deadline = {});
 
   bool ready() const override { return grid_.ok(); }
+  bool timed_out() const override { return grid_.timed_out(); }
   void finish(PlanStats& stats) const override;
   const ObstacleGrid& grid() const { return grid_; }
 
