@@ -1,5 +1,6 @@
 #include "models/workload/task_generator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/geometry/sat.h"
@@ -114,14 +115,28 @@ Task generate_task(const Robot& robot, const GeneratorOptions& o, int t) {
       break;
     }
   }
+  // A draw tests every link against every obstacle (at most: the test stops at a collision).
+  // Bounding the tests rather than the time keeps the rejection deterministic: the same setting
+  // is rejected on every host.
+  const double tests_per_draw =
+      std::max(1.0, static_cast<double>(robot.link_count()) * task.obstacles.size());
+  const double test_draws = std::floor(kMaxStartGoalTests / tests_per_draw);
+  const bool tests_bind = test_draws < o.max_tries;
+  const int draws = tests_bind ? static_cast<int>(test_draws) : o.max_tries;
   for (Config* q : {&task.start, &task.goal}) {
     int tries = 0;
     do {
-      if (tries++ >= o.max_tries) {
+      if (tries++ >= draws) {
+        const std::string bound =
+            tests_bind
+                ? " (the most " + std::to_string(static_cast<long long>(kMaxStartGoalTests)) +
+                      " collision tests allow with " + std::to_string(task.obstacles.size()) +
+                      " obstacles; workload.max_tries is " + std::to_string(o.max_tries) + ")"
+                : "";
         throw KeyError("workload.obstacles", "task " + std::to_string(t) + ": no collision-free " +
                                                  (q == &task.start ? "start" : "goal") +
-                                                 " found in " + std::to_string(o.max_tries) +
-                                                 " tries; the setting is too cluttered (" +
+                                                 " found in " + std::to_string(draws) + " tries" +
+                                                 bound + "; the setting is too cluttered (" +
                                                  describe(robot, o) + ")");
       }
       *q = random_config(robot, rng);

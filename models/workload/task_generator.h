@@ -11,6 +11,11 @@
 
 namespace scalempa {
 
+// Most collision tests (a link against an obstacle) one search for a start or a goal makes: a
+// setting too cluttered for any free configuration then ends in seconds, whatever
+// workload.max_tries and workload.obstacles multiply to.
+inline constexpr double kMaxStartGoalTests = 1 << 25;
+
 struct GeneratorOptions {
   int obstacles = 10;
   int tasks = 50;
@@ -22,7 +27,8 @@ struct GeneratorOptions {
 
 // Task t is drawn from its own stream derive_seed(seed, t), so a task does not depend on how many
 // come before it. Throws InputError if a collision-free start or goal, or an obstacle clear of the
-// keep-out box, cannot be found within max_tries draws.
+// keep-out box, cannot be found within max_tries draws (for a start or goal, also within
+// kMaxStartGoalTests collision tests).
 TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& options);
 
 // Draw t alone (task t of generate_tasks, id t): what `gen-tasks --certify` draws from until

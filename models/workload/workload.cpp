@@ -2,11 +2,16 @@
 
 #include "models/planning/planning_bounds.h"
 #include "models/util/input_error.h"
+#include "models/util/number_text.h"
 #include "models/workload/task_generator.h"
 
 namespace scalempa {
 
-Workload load_workload(const RunConfig& config, const std::string& tasks_file) {
+Workload load_workload(const RunConfig& config, const std::string& tasks_file,
+                       const WorkloadOptions& options) {
+  const auto done = [&options](std::size_t n, std::size_t total) {
+    if (options.on_task) options.on_task(static_cast<int>(n), static_cast<int>(total));
+  };
   const std::string file = tasks_file.empty() ? config.workload.tasks_file : tasks_file;
   if (!file.empty()) {
     TaskSet set = load_task_set(file);
@@ -21,18 +26,40 @@ Workload load_workload(const RunConfig& config, const std::string& tasks_file) {
     }();
     check_planning_bounds(config.planner, robot);
     validate_tasks(set, robot, file);
+    for (std::size_t i = 0; i < set.tasks.size(); ++i) {
+      check_obstacle_grid_bounds(config.planner, robot, set.tasks[i]);
+      done(i + 1, set.tasks.size());
+    }
     return {std::move(robot), std::move(set), file};
   }
   const WorkloadConfig& w = config.workload;
   Robot robot = Robot::from_spec(config.robot, w.workspace);
   check_planning_bounds(config.planner, robot);
-  GeneratorOptions options;
-  options.obstacles = w.obstacles;
-  options.tasks = w.tasks;
-  options.seed = static_cast<std::uint64_t>(w.seed);
-  options.axis_aligned = w.axis_aligned;
-  options.max_tries = w.max_tries;
-  TaskSet set = generate_tasks(robot, options);
+  const double boxes = static_cast<double>(w.tasks) * w.obstacles;
+  if (boxes > kMaxWorkloadObstacles) {
+    throw KeyError("workload.tasks",
+                   std::to_string(w.tasks) + " tasks of " + std::to_string(w.obstacles) +
+                       " obstacles (workload.obstacles) are " + number_text(boxes) +
+                       " obstacle boxes, more than " +
+                       std::to_string(static_cast<long long>(kMaxWorkloadObstacles)) +
+                       " a workload may hold; generate fewer tasks or " +
+                       "obstacles, or run them in parts (sweep)");
+  }
+  GeneratorOptions g;
+  g.obstacles = w.obstacles;
+  g.tasks = w.tasks;
+  g.seed = static_cast<std::uint64_t>(w.seed);
+  g.axis_aligned = w.axis_aligned;
+  g.max_tries = w.max_tries;
+  TaskSet set;
+  set.robot = robot.name();
+  set.setting = generator_setting(robot, g);
+  for (int t = 0; t < g.tasks; ++t) {
+    Task task = generate_task(robot, g, t);
+    check_obstacle_grid_bounds(config.planner, robot, task);
+    if (options.keep_tasks) set.tasks.push_back(std::move(task));
+    done(static_cast<std::size_t>(t) + 1, static_cast<std::size_t>(g.tasks));
+  }
   return {std::move(robot), std::move(set), "generated"};
 }
 

@@ -1,8 +1,10 @@
 #include "top/cli/checked_run.h"
 
 #include <filesystem>
+#include <optional>
 
 #include "models/util/input_error.h"
+#include "top/cli/progress.h"
 #include "top/sim/variants.h"
 
 namespace scalempa {
@@ -100,7 +102,8 @@ RunConfig load_checked_config(const std::string& path, const Overrides& override
   return config;
 }
 
-Workload load_checked_workload(const RunConfig& config, const std::string& tasks_file) {
+Workload load_checked_workload(const RunConfig& config, const std::string& tasks_file,
+                               bool keep_tasks) {
   return blamed(config, [&] {
     // A task file the config names but that cannot be read is the config key's fault; what is
     // wrong inside a readable one is the file's (its errors name it and the key in it).
@@ -108,7 +111,16 @@ Workload load_checked_workload(const RunConfig& config, const std::string& tasks
     std::error_code ec;
     if (tasks_file.empty() && !named.empty() && !std::filesystem::is_regular_file(named, ec))
       throw KeyError("workload.tasks_file", "cannot read task file '" + named + "'");
-    return load_workload(config, tasks_file);
+    const bool generated = tasks_file.empty() && named.empty();
+    std::optional<Progress> progress;
+    WorkloadOptions options;
+    options.keep_tasks = keep_tasks;
+    options.on_task = [&](int done, int total) {
+      if (!progress)
+        progress.emplace("workload", total, generated ? "tasks generated" : "tasks checked");
+      progress->update(done);
+    };
+    return load_workload(config, tasks_file, options);
   });
 }
 

@@ -15,7 +15,10 @@ namespace scalempa {
 RunConfig load_checked_config(const std::string& path, const Overrides& overrides);
 
 // The robot and the tasks (from `tasks_file`, the config's workload.tasks_file, or generated),
-// with the planning bounds checked for that robot.
-Workload load_checked_workload(const RunConfig& config, const std::string& tasks_file);
+// with the planning bounds checked for that robot and each task's obstacle grid. With
+// `keep_tasks` false, generated tasks are checked one at a time and not kept (check-config).
+// A long generation or check prints progress lines ("scalempa: workload: 12/50 tasks generated").
+Workload load_checked_workload(const RunConfig& config, const std::string& tasks_file,
+                               bool keep_tasks = true);
 
 }  // namespace scalempa

@@ -22,7 +22,9 @@ int cmd_check_config(int argc, char** argv) {
   // The checks of run and plan, workload included (generated, or read from
   // workload.tasks_file): what they reject, this rejects.
   const RunConfig config = load_checked_config(args.positional()[0], overrides);
-  const Workload workload = load_checked_workload(config, "");
+  // Generated tasks are checked one at a time and not kept: a large setting within the bounds is
+  // checked in the memory of one task.
+  const Workload workload = load_checked_workload(config, "", false);
   // The design it builds: its memories must fit the technology table's macros.
   (void)describe_design(config, workload);
   if (args.has("--keys")) {

@@ -31,9 +31,11 @@
 #include "models/util/number_text.h"
 #include "models/util/output_files.h"
 #include "models/workload/task_generator.h"
+#include "models/workload/workload.h"
 #include "top/cli/args.h"
 #include "top/cli/checked_run.h"
 #include "top/cli/commands.h"
+#include "top/cli/progress.h"
 
 namespace scalempa {
 
@@ -108,6 +110,14 @@ int cmd_gen_tasks(int argc, char** argv) {
       whole("--max-draws", std::min<long long>(10LL * o.tasks, 10000000), o.tasks, 10000000,
             " " + args.get("--max-draws") + ": must be from --tasks to 1e7");
   const std::string out = args.required("--out");
+  // The file holds every task, and so does the process writing it.
+  if (static_cast<double>(o.tasks) * o.obstacles > kMaxWorkloadObstacles) {
+    throw InputError(
+        "--tasks " + std::to_string(o.tasks) + ": with --obstacles " + std::to_string(o.obstacles) +
+        " that is " + number_text(static_cast<double>(o.tasks) * o.obstacles) +
+        " obstacle boxes, more than " +
+        std::to_string(static_cast<long long>(kMaxWorkloadObstacles)) + " a task set may hold");
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   OutputFiles outputs;
@@ -119,7 +129,13 @@ int cmd_gen_tasks(int argc, char** argv) {
     const Robot robot = Robot::from_spec(spec, side);
     robot_name = robot.name();
     if (!certifying) {
-      set = generate_tasks(robot, o);
+      set.robot = robot.name();
+      set.setting = generator_setting(robot, o);
+      Progress progress("gen-tasks", o.tasks, "tasks generated");
+      for (int t = 0; t < o.tasks; ++t) {
+        set.tasks.push_back(generate_task(robot, o, t));
+        progress.update(t + 1);
+      }
     } else {
       set.robot = robot.name();
       set.setting = generator_setting(robot, o);
@@ -135,18 +151,20 @@ int cmd_gen_tasks(int argc, char** argv) {
       set.setting.certify_time = certify_time;
       long long draws = 0;
       std::map<std::string, long long> dropped;  // by what ended the solve
+      Progress progress("gen-tasks", o.tasks, "tasks certified");
       while (static_cast<int>(set.tasks.size()) < o.tasks && draws < max_draws) {
         Task task = generate_task(robot, o, static_cast<int>(draws));
         c.seed = certify_seed(certify_planner, o.seed, static_cast<std::uint64_t>(draws));
         ++draws;
         std::string ended;
         std::optional<Certificate> cert = certify(robot, task, c, &ended);
-        if (!cert) {
+        if (cert) {
+          task.certificate = std::move(cert);
+          set.tasks.push_back(std::move(task));
+        } else {
           ++dropped[ended];
-          continue;
         }
-        task.certificate = std::move(cert);
-        set.tasks.push_back(std::move(task));
+        progress.update(static_cast<int>(set.tasks.size()));
       }
       const long long kept = static_cast<long long>(set.tasks.size());
       std::string summary = "kept " + std::to_string(kept) + " of " + std::to_string(draws) +
