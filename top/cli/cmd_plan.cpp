@@ -38,7 +38,11 @@ int cmd_plan(int argc, char** argv) {
   std::vector<PlanResult> results;
   Progress progress("plan", static_cast<int>(workload.tasks.tasks.size()));
   for (const Task& task : workload.tasks.tasks) {
-    results.push_back(planner->plan(task, options));
+    PlanResult r = planner->plan(task, options);
+    // The report shows no tree: hold one task's, not every task's.
+    r.tree_q = {};
+    r.tree_parent = {};
+    results.push_back(std::move(r));
     progress.update(static_cast<int>(results.size()));
   }
 

@@ -69,6 +69,7 @@ int cmd_run(int argc, char** argv) {
   if (args.has("--vcd")) options.vcd_path = outputs.reserve(args.get("--vcd"), ".vcd");
   Progress progress("run", static_cast<int>(workload.tasks.tasks.size()));
   options.on_task_done = [&progress](int done) { progress.update(done); };
+  options.keep_trees = false;  // the report shows no tree: hold one task's, not every task's
 
   TraceRecorder trace(args.has("--trace"), window);
   const SimRunResult sim = simulate(config, workload, trace, options);

@@ -159,6 +159,10 @@ void Accelerator::control() {
     r.plan = task_->kernel.result(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0)
             .count());
+    if (!keep_trees) {
+      r.plan.tree_q = {};
+      r.plan.tree_parent = {};
+    }
     r.batch_cycles = task_->batch_cycles;
     RunActivity after = activity_so_far();
     r.activity = activity_between(before, after);
@@ -249,6 +253,7 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
     throw config.origins.error(e.key(), e.problem());
   }
   top->on_task_done = options.on_task_done;
+  top->keep_trees = options.keep_trees;
   sc_core::sc_trace_file* vcd = nullptr;
   if (!options.vcd_path.empty()) {
     std::string base = options.vcd_path;

@@ -87,6 +87,7 @@ class Accelerator : public sc_core::sc_module {
   const BuildContext& context() const { return ctx_; }
   bool finished() const { return finished_; }
   std::function<void(int)> on_task_done;
+  bool keep_trees = true;  // SimOptions::keep_trees
   // The built design: every module and memory with its inventory, and the top-level channels.
   const std::vector<PartInfo>& parts() const { return parts_info_; }
   const std::vector<ChannelInfo>& channels() const { return channels_; }
@@ -129,6 +130,9 @@ struct SimOptions {
   std::string vcd_path;  // empty: no VCD
   // Called after each task with the number of tasks done (progress reports).
   std::function<void(int)> on_task_done;
+  // False: a task's tree (PlanResult::tree_q, tree_parent) is dropped once it is done, so a run
+  // holds one task's tree, not every task's (the report shows none of them).
+  bool keep_trees = true;
   // The variants to build from; null: builtin_variants().
   const VariantRegistry* variants = nullptr;
 };
