@@ -1,9 +1,20 @@
 #include "plumbing/trace_recorder.h"
 
+#include <string>
+
 namespace scalempa {
+namespace {
+
+// Most events a trace keeps: some 80 MB of JSON (a drone task of the default config records about
+// 75,000). A trace without a window on a long run would otherwise grow with tasks x batches in
+// memory and on disk; past this the events are dropped, and the trace says so (to_json).
+constexpr std::size_t kMaxTraceEvents = 1 << 19;
+
+}  // namespace
 
 void TraceRecorder::store(std::string_view module, std::string_view unit, std::string_view name,
                           std::int64_t start, std::int64_t end, int sample) {
+  if (events_.size() >= kMaxTraceEvents) return;
   const int pid =
       pids_.emplace(std::string(module), static_cast<int>(pids_.size()) + 1).first->second;
   const auto key = std::make_pair(pid, std::string(unit));
@@ -41,7 +52,14 @@ nlohmann::ordered_json TraceRecorder::to_json(double clock_mhz) const {
                       {"tid", e.tid},
                       {"args", args}});
   }
-  return {{"displayTimeUnit", "ns"}, {"traceEvents", events}};
+  Json trace = {{"displayTimeUnit", "ns"}, {"traceEvents", events}};
+  if (events_.size() >= kMaxTraceEvents) {
+    // Trace viewers show otherData as the trace's metadata.
+    trace["otherData"] = {{"truncated", "the first " + std::to_string(kMaxTraceEvents) +
+                                            " events only; choose fewer with --trace-window "
+                                            "TASK:FIRST-LAST"}};
+  }
+  return trace;
 }
 
 }  // namespace scalempa

@@ -80,8 +80,14 @@ int cmd_run(int argc, char** argv) {
   ReportOptions report_options;
   report_options.include_wall_time = !args.has("--no-wall-time");
   const auto report = run_report(config, workload, sim, report_options);
-  if (args.has("--trace"))
-    outputs.write(args.get("--trace"), json_text(trace.to_json(config.architecture.clock_mhz)));
+  if (args.has("--trace")) {
+    const auto trace_json = trace.to_json(config.architecture.clock_mhz);
+    if (trace_json.contains("otherData")) {
+      std::cerr << "scalempa: run: --trace " << args.get("--trace") << ": "
+                << trace_json["otherData"]["truncated"].get<std::string>() << "\n";
+    }
+    outputs.write(args.get("--trace"), json_text(trace_json));
+  }
   outputs.write(report_path, json_text(report, 1));
   if (args.has("--ompl-db"))
     write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report), ompl_db);
