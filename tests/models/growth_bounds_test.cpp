@@ -169,5 +169,23 @@ TEST(GrowthBounds, GridPlannerEndsTimeLimitWhenItsGridTimesOut) {
   EXPECT_EQ(r.iterations, 0);
 }
 
+// One long task used to be silent until it ended (a line came only per finished task): the ticker
+// now says how long the current one has run, once the quiet first seconds are over. (This test
+// waits for the first line, 5 s in.)
+TEST(GrowthBounds, OneLongTaskPrintsProgressWhileItRuns) {
+  TempDir dir("scalempa-growth");
+  const std::vector<std::string> args{"plan",      config("drone"),
+                                      "--planner", "ompl",
+                                      "--report",  dir.str("r.json"),
+                                      "--set",     "workload.tasks=1",
+                                      "--set",     "planner.termination=budget",
+                                      "--set",     "planner.max_iterations=10000000",
+                                      "--set",     "planner.time_limit_s=5.5"};
+  const ProcResult r = scalempa(args, kTimeout);
+  ASSERT_EQ(r.exit_code, 0) << r.describe();
+  EXPECT_NE(r.err.find("scalempa: plan: 0/1 tasks, "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" on the current one\n"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace scalempa
