@@ -86,8 +86,9 @@ TEST_F(FullDisk, TheDatabaseFailsProperly) {
   const std::uintmax_t db = size("b.db"), report = size("p.json");
   fs::remove(path("b.db"));
   fs::remove(path("p.json"));
-  if (db <= report + 1) GTEST_SKIP() << "the database is no larger than the report";
-  const long long limit = static_cast<long long>(report + 1);
+  if (db <= report + 1024) GTEST_SKIP() << "the database is not larger than the report";
+  // Halfway between the two: a report's wall times change its size by a few bytes a run.
+  const long long limit = static_cast<long long>((report + db) / 2);
   SCOPED_TRACE("limit " + std::to_string(limit));
   ProcOptions o;
   o.file_size_limit = limit;
