@@ -44,6 +44,14 @@ inline std::string config(const std::string& name) {
   return configs() + "/" + name + ".yaml";
 }
 
+// The lines of `text`, without their newlines.
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
 // `scalempa ARGS` with a time limit.
 inline ProcResult scalempa(const std::vector<std::string>& args, double timeout_s = 20,
                            const std::string& cwd = "") {

@@ -336,12 +336,10 @@ HostileCase make_hostile_case(int i, const TempDir& dir) {
 // ---- the judge -------------------------------------------------------------------------------
 
 ProcResult run_case(const std::vector<std::string>& args, long long file_limit) {
-  std::vector<std::string> argv{binary()};
-  argv.insert(argv.end(), args.begin(), args.end());
   ProcOptions o;
   o.timeout_s = kHostileTimeout;
   o.file_size_limit = file_limit;
-  return run_process(argv, o);
+  return scalempa(args, o);
 }
 
 // The problems with one command's result ("" if none).

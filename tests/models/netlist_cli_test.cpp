@@ -20,13 +20,6 @@ const char* const kMemories[] = {"exploration_tree_memory", "multires_hash_grid_
                                  "obstacle_hash_grid_memory", "obstacle_obb_memory"};
 
 // Line by line rather than with std::regex::multiline, whose support varies between libraries.
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
 bool has_line(const std::string& text, const std::string& pattern) {
   const std::regex re(pattern);
   for (const std::string& line : lines(text))

@@ -23,13 +23,6 @@ namespace scalempa {
 namespace {
 using namespace cli_harness;
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
 // results.csv without its host_* columns (no cell here holds a comma: no point fails).
 std::vector<std::string> rows_without_host(const std::string& dir) {
   std::vector<std::string> rows;

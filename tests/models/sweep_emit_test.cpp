@@ -13,13 +13,6 @@ namespace scalempa {
 namespace {
 using namespace cli_harness;
 
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
 // A results.csv line without its last column (host_ms_per_task, the one host-time column).
 std::string without_host(const std::string& line) {
   return line.substr(0, line.rfind(','));
