@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "models/util/utf8.h"
+
 namespace scalempa {
 
 std::string one_line(const std::string& text) {
@@ -12,18 +14,10 @@ std::string one_line(const std::string& text) {
       out += (i + 1 < text.size()) ? "; " : "";
     } else if (c < 0x20 || c == 0x7F || c >= 0x80) {
       // Keep well-formed multi-byte UTF-8 as it is.
-      int extra = c >= 0xF0 && c < 0xF8 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : 0;
-      bool ok = c >= 0xC2 && c < 0xF5 && extra > 0 && i + extra < text.size();
-      for (int k = 1; ok && k <= extra; ++k)
-        ok = (static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xC0) == 0x80;
-      if (ok) {  // no overlong forms, surrogates or code points past U+10FFFF
-        const auto d = static_cast<unsigned char>(text[i + 1]);
-        ok = !(c == 0xE0 && d < 0xA0) && !(c == 0xED && d >= 0xA0) && !(c == 0xF0 && d < 0x90) &&
-             !(c == 0xF4 && d >= 0x90);
-      }
-      if (ok) {
-        out.append(text, i, static_cast<std::size_t>(extra) + 1);
-        i += static_cast<std::size_t>(extra);
+      const int n = c >= 0x80 ? utf8_char_length(text, i) : 0;
+      if (n > 1) {
+        out.append(text, i, static_cast<std::size_t>(n));
+        i += static_cast<std::size_t>(n - 1);
       } else {
         char buf[8];
         std::snprintf(buf, sizeof buf, "\\x%02X", c);
@@ -34,6 +28,18 @@ std::string one_line(const std::string& text) {
     }
   }
   return out;
+}
+
+std::string cut_value(const std::string& value) {
+  if (value.size() <= kQuotedValueMax) return value;
+  std::size_t end = kQuotedValueMax;
+  // Back up to the start of a character, so the cut leaves no half of a UTF-8 sequence.
+  while (end > 0 && (static_cast<unsigned char>(value[end]) & 0xC0) == 0x80) --end;
+  return value.substr(0, end) + "... (" + std::to_string(value.size()) + " bytes)";
+}
+
+std::string quote_value(const std::string& value) {
+  return "'" + cut_value(value) + "'";
 }
 
 }  // namespace scalempa
