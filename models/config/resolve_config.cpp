@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "models/util/atomic_file.h"
+#include "models/util/input_error.h"
 
 namespace scalempa {
 namespace fs = std::filesystem;
@@ -63,7 +64,7 @@ std::string default_config_dir() {
 
 std::string Resolution::looked_list() const {
   std::string s;
-  for (const auto& l : looked) s += (s.empty() ? "" : ", ") + l;
+  for (const auto& l : looked) s += (s.empty() ? "" : ", ") + cut_value(l);
   return s;
 }
 

@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "models/config/moved_keys.h"
+#include "models/config/yaml_bounds.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/utf8.h"
 
 namespace scalempa {
 
@@ -28,21 +30,40 @@ std::string Range::describe() const {
   return s.str();
 }
 
+namespace {
+
+// How an override is named in an error line: the value cut short, so a long one stays readable.
+std::string set_source(const std::string& key, const std::string& value) {
+  return "--set " + cut_value(key) + "=" + cut_value(value);
+}
+
+}  // namespace
+
 void add_override(Overrides& overrides, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw InputError("--set " + assignment + ": expected KEY.PATH=VALUE");
+    throw InputError("--set " + cut_value(assignment) + ": expected KEY.PATH=VALUE");
   }
   const std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const std::string source = set_source(key, value);
   for (const char c : key) {
     const auto u = static_cast<unsigned char>(c);
     if (!(std::isalnum(u) || c == '.' || c == '_' || c == '-')) {
-      throw InputError("--set " + assignment + ": " + key +
+      throw InputError(source + ": " + cut_value(key) +
                        ": a key path holds only letters, digits, '_', '-' and '.'");
     }
   }
-  if (!overrides.emplace(key, assignment.substr(eq + 1)).second) {
-    throw InputError("--set " + assignment + ": " + key + ": set twice on the command line");
+  // An empty value would parse as YAML null, which every key reads as "not given": the --set
+  // would be silently dropped and the default used.
+  if (value.find_first_not_of(" \t") == std::string::npos) {
+    throw InputError(source + ": " + cut_value(key) +
+                     ": empty value (leave the --set out to keep the default)");
+  }
+  if (invalid_utf8_at(value) != std::string::npos)
+    throw InputError(source + ": " + cut_value(key) + ": the value is not UTF-8 text");
+  if (!overrides.emplace(key, value).second) {
+    throw InputError(source + ": " + cut_value(key) + ": set twice on the command line");
   }
 }
 
@@ -83,7 +104,7 @@ bool printable_utf8(const std::string& s) {
 YAML::Node YamlLoader::parse_file(const std::string& file) {
   if (!is_regular_file_quiet(file)) throw InputError(file + ": cannot read: no such file");
   try {
-    YAML::Node root = YAML::LoadFile(file);
+    YAML::Node root = load_yaml_bounded(read_file(file), file, true);
     if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
     check_duplicate_keys(root, file, "");
     if (!root.IsMap()) {
@@ -91,10 +112,6 @@ YAML::Node YamlLoader::parse_file(const std::string& file) {
                        ": expected a mapping of keys at the top level");
     }
     return root;
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file + ": cannot read");
   } catch (const YAML::Exception& e) {
     throw InputError(file + ": malformed YAML: " + e.msg);
   }
@@ -127,12 +144,17 @@ YAML::Node YamlLoader::lookup(const char* key, std::string* source) {
     auto it = overrides_->find(path);
     if (it != overrides_->end()) {
       used_overrides_.push_back(path);
-      *source = "--set " + it->first + "=" + it->second;
+      *source = set_source(it->first, it->second);
       YAML::Node value;
       try {
-        value = YAML::Load(it->second);
+        value = load_yaml_bounded(it->second, *source + ": " + path, false);
       } catch (const YAML::Exception& e) {
         throw InputError(*source + ": " + path + ": malformed value: " + e.msg);
+      }
+      // A null (~, null) would leave the key at its default while the command line says otherwise.
+      if (value.IsNull()) {
+        throw InputError(*source + ": " + path +
+                         ": the value is null (leave the --set out to keep the default)");
       }
       check_duplicate_keys(value, *source, path);
       return value;
@@ -152,13 +174,19 @@ void YamlLoader::fail(const YAML::Node& node, const std::string& source, const s
   if (source.rfind("--set ", 0) != 0 && node.IsDefined() && !node.Mark().is_null()) {
     where += ":" + std::to_string(node.Mark().line + 1);
   }
-  throw InputError(where + ": " + path + ": " + what);
+  throw KeyCheckError(where, path, what);
+}
+
+InputError YamlLoader::KeyCheckError::blamed_on(const std::string& key,
+                                                const std::string& value) const {
+  return InputError(set_source(key, value) + ": " + path_ + ": " + what_ + " (with " + path_ +
+                    " as given at " + where_ + ")");
 }
 
 namespace {
 
 std::string quoted(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsScalar()) return quote_value(node.Scalar());
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a section";
   return "nothing";
@@ -185,7 +213,7 @@ void YamlLoader::number(const char* key, double& value, Range range, const char*
   if (!parse_number(node, &v)) fail(node, source, path, "expected a number, got " + quoted(node));
   if (!range.contains(v)) {
     fail(node, source, path,
-         "value " + node.Scalar() + " is out of range (" + range.describe() + ")");
+         "value " + cut_value(node.Scalar()) + " is out of range (" + range.describe() + ")");
   }
   value = v;
   note_origin(node, source, path);
@@ -202,7 +230,7 @@ void YamlLoader::integer(const char* key, std::int64_t& value, Range range, cons
   }
   if (!range.contains(v)) {
     fail(node, source, path,
-         "value " + node.Scalar() + " is out of range (" + range.describe() + ")");
+         "value " + cut_value(node.Scalar()) + " is out of range (" + range.describe() + ")");
   }
   value = static_cast<std::int64_t>(v);
   note_origin(node, source, path);
@@ -235,7 +263,8 @@ void YamlLoader::text(const char* key, std::string& value, const std::vector<std
   if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
     std::string known;
     for (const auto& c : choices) known += (known.empty() ? "" : ", ") + c;
-    fail(node, source, path, "unknown value '" + v + "' (expected one of: " + known + ")");
+    fail(node, source, path,
+         "unknown value " + quote_value(v) + " (expected one of: " + known + ")");
   }
   value = v;
   note_origin(node, source, path);
@@ -261,7 +290,7 @@ void YamlLoader::numbers(const char* key, std::vector<double>& value, int size, 
       fail(node[i], source, item, "expected a number, got " + quoted(node[i]));
     if (!range.contains(v)) {
       fail(node[i], source, item,
-           "value " + node[i].Scalar() + " is out of range (" + range.describe() + ")");
+           "value " + cut_value(node[i].Scalar()) + " is out of range (" + range.describe() + ")");
     }
     out.push_back(v);
   }
@@ -295,7 +324,7 @@ bool YamlLoader::begin_section(const char* key, const char* ref_dir) {
     const Resolution found = resolve_config(ref);
     if (!found.ok()) {
       fail(node, source, path,
-           "cannot find '" + ref.name + "' (looked for " + found.looked_list() + ")");
+           "cannot find " + quote_value(ref.name) + " (looked for " + found.looked_list() + ")");
     }
     std::string named_by = source;
     if (!typed && !node.Mark().is_null()) named_by += ":" + std::to_string(node.Mark().line + 1);
@@ -365,7 +394,7 @@ void YamlLoader::check(bool ok, const char* key, const std::string& what) {
   if (overrides_) {
     auto it = overrides_->find(path);
     if (it != overrides_->end()) {
-      fail(YAML::Node(), "--set " + it->first + "=" + it->second, path, what);
+      fail(YAML::Node(), set_source(it->first, it->second), path, what);
     }
   }
   // No Node assignment here: YAML::Node::operator= overwrites the node it refers to (here the
@@ -383,7 +412,7 @@ void YamlLoader::finish() {
   if (!overrides_) return;
   for (const auto& [k, v] : *overrides_) {
     if (std::find(used_overrides_.begin(), used_overrides_.end(), k) == used_overrides_.end()) {
-      throw InputError("--set " + k + "=" + v + ": " + k + ": unknown key" + moved_key_hint(k));
+      throw InputError(set_source(k, v) + ": " + k + ": unknown key" + moved_key_hint(k));
     }
   }
 }

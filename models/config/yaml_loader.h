@@ -32,6 +32,48 @@ class YamlLoader : public ConfigVisitor {
   static void load(const std::string& file, S& target, const std::string& data_dir,
                    const Overrides* overrides = nullptr, KeyOrigins* origins = nullptr,
                    ConfigSources* sources = nullptr) {
+    const S before = target;
+    try {
+      load_once(file, target, data_dir, overrides, origins, sources);
+    } catch (const KeyCheckError& e) {
+      // A check that fails on a file's key may fail only because a --set changed another key
+      // (--set robot.kind=serial, and the drone file's joints). Then the --set is to blame: the
+      // first one without which the config loads.
+      if (!overrides || e.from_set()) throw;
+      for (const auto& [key, value] : *overrides) {
+        Overrides others = *overrides;
+        others.erase(key);
+        S trial = before;
+        try {
+          load_once(file, trial, data_dir, &others, nullptr, nullptr);
+        } catch (const InputError&) {
+          continue;
+        }
+        throw e.blamed_on(key, value);
+      }
+      throw;
+    }
+  }
+
+  // A failed key check: where the key was given, its path, what is wrong.
+  class KeyCheckError : public InputError {
+   public:
+    KeyCheckError(std::string where, std::string path, std::string what)
+        : InputError(where + ": " + path + ": " + what),
+          where_(std::move(where)),
+          path_(std::move(path)),
+          what_(std::move(what)) {}
+    bool from_set() const { return where_.rfind("--set ", 0) == 0; }
+    // The same failure, blamed on `--set key=value`.
+    InputError blamed_on(const std::string& key, const std::string& value) const;
+
+   private:
+    std::string where_, path_, what_;
+  };
+
+  template <class S>
+  static void load_once(const std::string& file, S& target, const std::string& data_dir,
+                        const Overrides* overrides, KeyOrigins* origins, ConfigSources* sources) {
     YamlLoader loader(file, parse_file(file), data_dir, overrides);
     loader.sources_ = sources;
     target.visit(loader);
