@@ -9,6 +9,7 @@
 #include "models/robot/robot.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "models/util/json_text.h"
 #include "models/util/number_text.h"
 
@@ -260,7 +261,7 @@ void save_task_set(const TaskSet& set, const std::string& path) {
 }
 
 TaskSet load_task_set(const std::string& path) {
-  const std::string text = read_file(path);
+  const std::string text = read_json_file(path);
   Json root;
   try {
     root = Json::parse(text);
@@ -365,8 +366,8 @@ TaskSet load_task_set(const std::string& path) {
 
 void validate_tasks(const TaskSet& set, const Robot& robot, const std::string& path) {
   if (set.robot != robot.name()) {
-    throw InputError(path + ": robot: the tasks are for '" + set.robot +
-                     "', the config's robot is '" + robot.name() + "'");
+    throw InputError(path + ": robot: the tasks are for " + quote_value(set.robot) +
+                     ", the config's robot is " + quote_value(robot.name()));
   }
   for (std::size_t i = 0; i < set.tasks.size(); ++i) {
     const Task& t = set.tasks[i];

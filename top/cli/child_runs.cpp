@@ -8,6 +8,7 @@
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 
 namespace scalempa {
 
@@ -23,7 +24,7 @@ nlohmann::ordered_json run_child(const std::string& who, const std::string& comm
                                  const std::string& report) {
   if (std::system((command + " > /dev/null").c_str()) != 0)
     throw InputError(who + ": failed: " + command);
-  return nlohmann::ordered_json::parse(read_file(report));
+  return nlohmann::ordered_json::parse(read_json_file(report));
 }
 
 namespace {

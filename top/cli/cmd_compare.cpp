@@ -10,6 +10,7 @@
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "models/util/json_text.h"
 #include "models/util/output_files.h"
 #include "top/cli/args.h"
@@ -20,7 +21,7 @@ namespace scalempa {
 namespace {
 
 nlohmann::ordered_json read_report(const std::string& path) {
-  const std::string text = read_file(path);
+  const std::string text = read_json_file(path);
   try {
     return nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::json::exception& e) {

@@ -21,6 +21,7 @@
 #include "models/config/run_config.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "models/util/output_files.h"
 #include "top/cli/args.h"
 #include "top/cli/child_runs.h"
@@ -50,7 +51,7 @@ std::vector<std::string> split_list(const std::string& text) {
 bool usable_task_file(const std::string& path, long long k) {
   if (!fs::exists(path)) return false;
   try {
-    const Json j = Json::parse(read_file(path));
+    const Json j = Json::parse(read_json_file(path));
     return static_cast<long long>(j.at("tasks").size()) == k &&
            j.at("setting").value("certify", false) &&
            j.at("setting").value("certify_planner", "") == "RRTstar";

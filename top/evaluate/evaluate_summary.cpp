@@ -7,6 +7,7 @@
 #include "models/geometry/sat.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "top/report/report_compare.h"
 #include "top/sweep/sweep_dir.h"
 
@@ -217,7 +218,8 @@ std::vector<Json> part_reports(const std::string& dir, const EvalPart& part) {
   for (const Json& p : sweep["points"]) {
     const std::size_t i = p["index"].get<std::size_t>();
     const std::string pd = point_dir(folder, p["key"].get<std::string>());
-    if (i < out.size() && point_complete(pd)) out[i] = Json::parse(read_file(point_report(pd)));
+    if (i < out.size() && point_complete(pd))
+      out[i] = Json::parse(read_json_file(point_report(pd)));
   }
   return out;
 }
@@ -239,7 +241,7 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
              {"draws", nullptr}};
     if (fs::exists(s.tasks_file)) {
       // A kept task keeps its draw's id, so the last id tells the draws it took.
-      const Json tasks = Json::parse(read_file(s.tasks_file));
+      const Json tasks = Json::parse(read_json_file(s.tasks_file));
       row["kept"] = tasks["tasks"].size();
       if (!tasks["tasks"].empty()) row["draws"] = tasks["tasks"].back()["id"].get<int>() + 1;
     }

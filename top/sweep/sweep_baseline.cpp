@@ -7,6 +7,7 @@
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "top/report/report_compare.h"
 #include "top/sweep/sweep_dir.h"
 #include "top/sweep/sweep_table.h"
@@ -87,7 +88,7 @@ void write_baseline_comparison(const std::string& dir, const std::string& baseli
   const std::string base_name = point_report(base_dir);
   Json base_report;
   try {
-    base_report = Json::parse(read_file(base_name));
+    base_report = Json::parse(read_json_file(base_name));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(base_name + ": not JSON (" + std::string(e.what()) + ")");
   }
@@ -108,7 +109,7 @@ void write_baseline_comparison(const std::string& dir, const std::string& baseli
       try {
         const std::string name = point_report(pd);
         const ReportComparison c =
-            compare_reports(base_report, Json::parse(read_file(name)), base_name, name);
+            compare_reports(base_report, Json::parse(read_json_file(name)), base_name, name);
         status = "ok";
         cells = {std::to_string(c.tasks), std::to_string(c.both_solved), table_number(c.b.rate),
                  table_number(c.b.ci95.lo), table_number(c.b.ci95.hi)};

@@ -5,6 +5,7 @@
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "models/util/json_text.h"
 
 namespace scalempa {
@@ -121,7 +122,7 @@ Json read_sweep_json(const std::string& dir) {
     throw InputError(dir + ": not a sweep folder (no sweep.json)");
   Json doc;
   try {
-    doc = Json::parse(read_file(path));
+    doc = Json::parse(read_json_file(path));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }

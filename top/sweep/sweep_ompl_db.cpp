@@ -7,6 +7,7 @@
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "top/report/ompl_db.h"
 #include "top/sweep/sweep_dir.h"
 
@@ -29,7 +30,7 @@ int add_sweep(OmplDb& db, const std::string& dir) {
     const std::string path = point_report(pd);
     Json report;
     try {
-      report = Json::parse(read_file(path));
+      report = Json::parse(read_json_file(path));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(path + ": not valid JSON: " + e.what());
     }

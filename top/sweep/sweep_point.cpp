@@ -11,6 +11,7 @@
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "top/cli/child_runs.h"
 #include "top/sweep/subprocess.h"
 #include "top/sweep/sweep_dir.h"
@@ -27,7 +28,7 @@ std::vector<std::string> read_argv(const std::string& point_dir) {
     throw InputError(point_dir + ": not a sweep point folder (no point.json)");
   std::vector<std::string> argv;
   try {
-    const auto doc = nlohmann::json::parse(read_file(path));
+    const auto doc = nlohmann::json::parse(read_json_file(path));
     argv = doc.at("argv").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": argv: not a point.json written by scalempa sweep (" +

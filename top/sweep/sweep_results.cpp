@@ -6,6 +6,7 @@
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
+#include "models/util/json_bounds.h"
 #include "top/sweep/sweep_dir.h"
 #include "top/sweep/sweep_table.h"
 
@@ -92,7 +93,7 @@ PointRow read_point_row(const std::string& point_dir) {
   std::error_code ec;
   if (point_complete(point_dir)) {
     try {
-      row.metrics = report_metrics(Json::parse(read_file(point_report(point_dir))));
+      row.metrics = report_metrics(Json::parse(read_json_file(point_report(point_dir))));
       row.status = "ok";
     } catch (const std::exception& e) {
       row.status = "failed";
