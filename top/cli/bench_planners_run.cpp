@@ -47,8 +47,8 @@ std::vector<std::string> parse_planners(const std::string& list) {
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string k;
       for (const auto& n : known) k += (k.empty() ? "" : ", ") + n;
-      throw InputError("--planners " + list + ": unknown planner '" + name + "' (known: " + k +
-                       ")");
+      throw InputError("--planners " + cut_value(list) + ": unknown planner " + quote_value(name) +
+                       " (known: " + k + ")");
     }
     if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
   }

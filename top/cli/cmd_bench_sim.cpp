@@ -75,7 +75,7 @@ std::vector<int> parse_list(const std::string& text) {
     char* end = nullptr;
     const long v = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || v < 1 || v > 64)
-      throw InputError("--parallelism: '" + item + "' is not a factor between 1 and 64");
+      throw InputError("--parallelism: " + quote_value(item) + " is not a factor between 1 and 64");
     out.push_back(static_cast<int>(v));
   }
   return out;

@@ -116,7 +116,8 @@ std::vector<EvalSetting> evaluation_settings(const std::vector<std::string>& rob
     bool known = false;
     for (const char* robot : kRobots) known = known || r == robot;
     if (!known)
-      throw InputError("--robots: unknown robot '" + r + "' (drone, viperx300, rozum, baxter)");
+      throw InputError("--robots: unknown robot " + quote_value(r) +
+                       " (drone, viperx300, rozum, baxter)");
   }
   return out;
 }
@@ -127,7 +128,7 @@ std::vector<EvalPart> evaluation_parts(const std::vector<EvalSetting>& settings,
   for (const std::string& p : parts) {
     bool known = false;
     for (const std::string& n : evaluation_part_names()) known = known || p == n;
-    if (!known) throw InputError("--parts: unknown part '" + p + "'");
+    if (!known) throw InputError("--parts: unknown part " + quote_value(p));
   }
   std::vector<EvalPart> out;
   for (const std::string& name : evaluation_part_names()) {

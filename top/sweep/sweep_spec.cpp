@@ -41,9 +41,9 @@ void check(const SweepSpec& spec, const Where& where) {
   if (spec.base.empty() && !has_axis(spec, kBaseAxis))
     fail(where, "base", "a sweep needs a base run config (or an axis base)");
   if (!spec.base.empty() && !readable_file(spec.base))
-    fail(where, "base", "cannot read run config '" + spec.base + "'");
+    fail(where, "base", "cannot read run config " + quote_value(spec.base));
   if (spec.command != "run" && spec.command != "plan")
-    fail(where, "command", "'" + spec.command + "': expected run or plan");
+    fail(where, "command", quote_value(spec.command) + ": expected run or plan");
   if (!spec.planner.empty()) {
     if (spec.command != "plan") fail(where, "planner", "only with command: plan");
     // The registry's names, so a new planner is sweepable without an edit here.
@@ -51,13 +51,13 @@ void check(const SweepSpec& spec, const Where& where) {
     if (std::find(planners.begin(), planners.end(), spec.planner) == planners.end()) {
       std::string known;
       for (const std::string& n : planners) known += (known.empty() ? "" : ", ") + n;
-      fail(where, "planner", "'" + spec.planner + "': expected one of " + known);
+      fail(where, "planner", quote_value(spec.planner) + ": expected one of " + known);
     }
   }
   if (!spec.tasks.empty() && !readable_file(spec.tasks))
-    fail(where, "tasks", "cannot read task file '" + spec.tasks + "'");
+    fail(where, "tasks", "cannot read task file " + quote_value(spec.tasks));
   if (spec.mode != "cross" && spec.mode != "zip")
-    fail(where, "mode", "'" + spec.mode + "': expected cross or zip");
+    fail(where, "mode", quote_value(spec.mode) + ": expected cross or zip");
   if (spec.axes.empty()) fail(where, "axes", "a sweep needs at least one axis");
   std::set<std::string> fixed, seen;
   for (const auto& [key, value] : spec.sets) fixed.insert(key);
@@ -71,9 +71,9 @@ void check(const SweepSpec& spec, const Where& where) {
     // The file axes' values are files, read here (the keys), checked as the sweep's own.
     for (const std::string& v : axis.values) {
       if (axis.key == kBaseAxis && !readable_file(v))
-        fail(where, key, "cannot read run config '" + v + "'");
+        fail(where, key, "cannot read run config " + quote_value(v));
       if (axis.key == kTasksAxis && !readable_file(v))
-        fail(where, key, "cannot read task file '" + v + "'");
+        fail(where, key, "cannot read task file " + quote_value(v));
     }
     if (spec.mode == "zip" && axis.values.size() != spec.axes.front().values.size()) {
       fail(where, key,
@@ -92,6 +92,9 @@ void check(const SweepSpec& spec, const Where& where) {
 // A value as --set takes it: a scalar's text, a list or section in YAML flow style.
 std::string value_text(const YAML::Node& node, const Where& where, const std::string& key) {
   if (!node.IsDefined() || node.IsNull()) fail(where, key, "a value is empty");
+  // An empty text would make an empty --set, which the point would refuse far from this line.
+  if (node.IsScalar() && node.Scalar().find_first_not_of(" \t") == std::string::npos)
+    fail(where, key, "a value is empty");
   if (node.IsScalar()) return node.Scalar();
   YAML::Emitter out;
   out << YAML::Flow << node;
@@ -114,7 +117,7 @@ double as_number(const YAML::Node& node, const Where& where, const std::string& 
     if (std::isfinite(v)) return v;
   } catch (const YAML::Exception&) {
   }
-  fail(where, key, "expected a number, got '" + node.Scalar() + "'");
+  fail(where, key, "expected a number, got " + quote_value(node.Scalar()));
 }
 
 // {from, to, step}: from, from + step, ... up to and including to.
