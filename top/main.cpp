@@ -80,14 +80,19 @@ extern "C" int sc_main(int, char**) {
 int main(int argc, char** argv) {
   setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 1);
   scalempa::remove_outputs_on_signals();
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
-    usage(argc < 2 ? std::cerr : std::cout);
-    return argc < 2 ? 2 : 0;
+  if (argc < 2) {
+    // Not the whole table: a bare `scalempa` is a slip, and one line says where the table is.
+    std::cerr << "usage: scalempa COMMAND ... (`scalempa help` lists the commands and options)\n";
+    return 2;
+  }
+  if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
+    usage(std::cout);
+    return 0;
   }
   const auto it = commands().find(argv[1]);
   if (it == commands().end()) {
-    std::cerr << "scalempa: error: unknown command '" << scalempa::one_line(argv[1]) << "'\n";
-    usage(std::cerr);
+    std::cerr << "scalempa: error: unknown command "
+              << scalempa::one_line(scalempa::quote_value(argv[1])) << "\n";
     return 2;
   }
   try {

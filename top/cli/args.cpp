@@ -9,11 +9,16 @@ namespace scalempa {
 
 Args::Args(int argc, char** argv, int first, const std::set<std::string>& with_value,
            const std::set<std::string>& switches) {
+  // The command (and a subcommand such as "sweep collect"), to name in an empty argument's error.
+  std::string command;
+  for (int i = 1; i < first && i < argc; ++i) command += (i > 1 ? " " : "") + std::string(argv[i]);
   for (int i = first; i < argc; ++i) {
     const std::string a = argv[i];
     // Options are --long, or a short one a command names itself (-j); anything else is
     // positional (a config path may well start with one dash).
     if (a.rfind("--", 0) != 0 && !with_value.count(a) && !switches.count(a)) {
+      // An empty name would reach a file or folder check that can only say ": not a ...".
+      if (a.empty()) throw InputError(command + ": an empty argument (expected a name or path)");
       positional_.push_back(a);
       continue;
     }
@@ -23,10 +28,11 @@ Args::Args(int argc, char** argv, int first, const std::set<std::string>& with_v
     } else if (with_value.count(a)) {
       if (i + 1 >= argc) throw InputError(a + ": expects a value");
       values_[a] = argv[++i];
+      if (values_[a].empty()) throw InputError(a + ": empty value (expected a value)");
     } else if (switches.count(a)) {
       values_[a] = "1";
     } else {
-      throw InputError(a + ": unknown option");
+      throw InputError(cut_value(a) + ": unknown option");
     }
   }
 }
@@ -48,7 +54,7 @@ double Args::number(const std::string& option, double fallback) const {
   char* end = nullptr;
   const double v = std::strtod(it->second.c_str(), &end);
   if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v)) {
-    throw InputError(option + " " + it->second + ": expected a number");
+    throw InputError(option + " " + cut_value(it->second) + ": expected a number");
   }
   return v;
 }
@@ -56,7 +62,8 @@ double Args::number(const std::string& option, double fallback) const {
 long long Args::integer(const std::string& option, long long fallback) const {
   const double v = number(option, static_cast<double>(fallback));
   if (v != std::floor(v) || std::abs(v) > 9.0e15)
-    throw InputError(option + " " + get(option) + ": expected a whole number (at most 9e15)");
+    throw InputError(option + " " + cut_value(get(option)) +
+                     ": expected a whole number (at most 9e15)");
   return static_cast<long long>(v);
 }
 
