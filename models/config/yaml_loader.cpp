@@ -412,7 +412,8 @@ void YamlLoader::finish() {
   if (!overrides_) return;
   for (const auto& [k, v] : *overrides_) {
     if (std::find(used_overrides_.begin(), used_overrides_.end(), k) == used_overrides_.end()) {
-      throw InputError(set_source(k, v) + ": " + k + ": unknown key" + moved_key_hint(k));
+      throw InputError(set_source(k, v) + ": " + cut_value(k) + ": unknown key" +
+                       moved_key_hint(k));
     }
   }
 }

@@ -38,6 +38,26 @@ std::string cut_value(const std::string& value) {
   return value.substr(0, end) + "... (" + std::to_string(value.size()) + " bytes)";
 }
 
+std::string cut_long_words(const std::string& text) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t space = text.find(' ', i);
+    const std::size_t end = space == std::string::npos ? text.size() : space;
+    std::string word = text.substr(i, end - i);
+    if (word.size() > kLongWordMax) {
+      // Keep the ':' that ends a SOURCE, so the line keeps its "SOURCE: key: what" form.
+      const bool colon = word.back() == ':';
+      if (colon) word.pop_back();
+      word = cut_value(word) + (colon ? ":" : "");
+    }
+    out += word;
+    if (end < text.size()) out += ' ';
+    i = end + 1;
+  }
+  return out;
+}
+
 std::string quote_value(const std::string& value) {
   return "'" + cut_value(value) + "'";
 }

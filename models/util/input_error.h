@@ -21,10 +21,16 @@ constexpr std::size_t kQuotedValueMax = 200;
 std::string cut_value(const std::string& value);
 // cut_value(value) in single quotes.
 std::string quote_value(const std::string& value);
+// A word longer than this in an error line is cut by cut_value (a real path is shorter).
+constexpr std::size_t kLongWordMax = 1024;
+// Every run of more than kLongWordMax bytes without a space in `text` cut by cut_value: the
+// last bound on an error line, for a path or value a message builds in without cutting it.
+std::string cut_long_words(const std::string& text);
 
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(const std::string& message) : std::runtime_error(one_line(message)) {}
+  explicit InputError(const std::string& message)
+      : std::runtime_error(cut_long_words(one_line(message))) {}
 };
 
 }  // namespace scalempa

@@ -124,6 +124,26 @@ TEST_F(SetValueErrors, EmptySweepValueIsRefusedAtItsLine) {
   EXPECT_FALSE(fs::exists(dir_.str("out")));
 }
 
+TEST_F(SetValueErrors, LongKeysPathsAndOptionValuesAreCut) {
+  const std::string big(100000, 'k');
+  const std::vector<Args> cases = {
+      {"check-config", config("drone"), "--set", big + "=1"},
+      {"check-config", config("drone"), "--set", "planner." + big + "=1"},
+      {"check-config", "/tmp/" + big},
+      {"plan", config("drone"), "--planner", big, "--report", dir_.str("r.json")},
+      {"plan", config("drone"), "--planner", "grid", "--report", dir_.str(big)},
+  };
+  for (const Args& args : cases) {
+    const ProcResult r = scalempa(args, 20);
+    EXPECT_EQ(r.exit_code, 2) << r.describe();
+    EXPECT_LT(r.err.size(), 1500u) << r.err.substr(0, 1500);
+    EXPECT_NE(r.err.find(std::string(150, 'k') + "... (1000"), std::string::npos)
+        << r.err.substr(0, 600);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  }
+  EXPECT_FALSE(fs::exists(dir_.str("r.json")));
+}
+
 TEST(CutValue, CutsOnACharacterBoundary) {
   EXPECT_EQ(cut_value("short"), "short");
   EXPECT_EQ(cut_value(std::string(200, 'a')), std::string(200, 'a'));
@@ -132,6 +152,13 @@ TEST(CutValue, CutsOnACharacterBoundary) {
   s += std::string(50, 'b');
   EXPECT_EQ(cut_value(s), std::string(199, 'a') + "... (251 bytes)");
   EXPECT_EQ(quote_value("x"), "'x'");
+  // The last bound: a word of more than 1024 bytes is cut, a trailing ':' kept; short ones stay.
+  const std::string path = "/" + std::string(1100, 'p');
+  EXPECT_EQ(cut_long_words(path + ": key: what"),
+            "/" + std::string(199, 'p') + "... (1101 bytes): key: what");
+  const std::string fine = "/" + std::string(900, 'p') + ": key: what";
+  EXPECT_EQ(cut_long_words(fine), fine);
+  EXPECT_EQ(std::string(InputError(path + ": x").what()).size(), 200u + 16u + 3u);
 }
 
 TEST_F(SetValueErrors, EveryErrorLineNamesItsFlagOrFolder) {
