@@ -45,7 +45,7 @@ inline const int kConfigCases = 1800 * kScale;
 inline const int kTaskCases = 700 * kScale;
 inline const int kCommandCases =
     300 * kScale;  // each one or two processes (run/plan + check-config)
-inline const int kHostileCases = 160 * kScale;  // fuzz_hostile_test.cpp, one or two processes each
+inline const int kHostileCases = 300 * kScale;  // fuzz_hostile_test.cpp, one or two processes each
 constexpr double kCaseTimeout = 10;             // in process, seconds per case
 constexpr double kCommandTimeout = 20;          // per whole command
 // A whole command must end within this, whatever its input (a hang is a failure, not a slow case).
