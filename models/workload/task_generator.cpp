@@ -64,10 +64,20 @@ Mat3 random_rotation(Rng& rng) {
 }
 
 TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& o) {
+  return generate_tasks(
+      robot, o, [](const Task&, int) {}, true);
+}
+
+TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& o,
+                       const std::function<void(const Task&, int)>& each, bool keep) {
   TaskSet set;
   set.robot = robot.name();
   set.setting = generator_setting(robot, o);
-  for (int t = 0; t < o.tasks; ++t) set.tasks.push_back(generate_task(robot, o, t));
+  for (int t = 0; t < o.tasks; ++t) {
+    Task task = generate_task(robot, o, t);
+    each(task, t + 1);
+    if (keep) set.tasks.push_back(std::move(task));
+  }
   return set;
 }
 

@@ -5,6 +5,7 @@
 // blocks at random positions in the cube workspace; an arm's are boxes within its reach that do not
 // overlap its base.
 #include <cstdint>
+#include <functional>
 
 #include "models/robot/robot.h"
 #include "models/workload/task_set.h"
@@ -30,6 +31,11 @@ struct GeneratorOptions {
 // keep-out box, cannot be found within max_tries draws (for a start or goal, also within
 // kMaxStartGoalTests collision tests).
 TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& options);
+// The same, with `each(task, made)` called on every task as it is drawn (to check it, or to count
+// the `made` so far); the tasks are kept in the set only if `keep`, so a large setting can be
+// checked in the memory of one task.
+TaskSet generate_tasks(const Robot& robot, const GeneratorOptions& options,
+                       const std::function<void(const Task& task, int made)>& each, bool keep);
 
 // Draw t alone (task t of generate_tasks, id t): what `gen-tasks --certify` draws from until
 // enough are certified. Throws as generate_tasks.

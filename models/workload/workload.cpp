@@ -51,15 +51,13 @@ Workload load_workload(const RunConfig& config, const std::string& tasks_file,
   g.seed = static_cast<std::uint64_t>(w.seed);
   g.axis_aligned = w.axis_aligned;
   g.max_tries = w.max_tries;
-  TaskSet set;
-  set.robot = robot.name();
-  set.setting = generator_setting(robot, g);
-  for (int t = 0; t < g.tasks; ++t) {
-    Task task = generate_task(robot, g, t);
-    check_obstacle_grid_bounds(config.planner, robot, task);
-    if (options.keep_tasks) set.tasks.push_back(std::move(task));
-    done(static_cast<std::size_t>(t) + 1, static_cast<std::size_t>(g.tasks));
-  }
+  TaskSet set = generate_tasks(
+      robot, g,
+      [&](const Task& task, int made) {
+        check_obstacle_grid_bounds(config.planner, robot, task);
+        done(static_cast<std::size_t>(made), static_cast<std::size_t>(g.tasks));
+      },
+      options.keep_tasks);
   return {std::move(robot), std::move(set), "generated"};
 }
 

@@ -130,13 +130,9 @@ int cmd_gen_tasks(int argc, char** argv) {
     const Robot robot = Robot::from_spec(spec, side);
     robot_name = robot.name();
     if (!certifying) {
-      set.robot = robot.name();
-      set.setting = generator_setting(robot, o);
       Progress progress("gen-tasks", o.tasks, "tasks generated");
-      for (int t = 0; t < o.tasks; ++t) {
-        set.tasks.push_back(generate_task(robot, o, t));
-        progress.update(t + 1);
-      }
+      set = generate_tasks(
+          robot, o, [&progress](const Task&, int made) { progress.update(made); }, true);
     } else {
       set.robot = robot.name();
       set.setting = generator_setting(robot, o);
