@@ -107,11 +107,11 @@ int CollisionCheckModule::fk_additions() const {
 }
 
 ModuleDesign CollisionCheckModule::inventory() const {
-  const int D = ctx_.arch.max_dof;
+  const int built_dof = ctx_.arch.max_dof;  // joints the datapath is built for
   const auto& cc = ctx_.arch.collision_check;
   const auto& f = ctx_.arch.fifos;
-  const std::int64_t U = cc.units;
-  const std::int64_t S = cc.sat_units;
+  const std::int64_t units = cc.units;
+  const std::int64_t sat_per_unit = cc.sat_units;
   const SatOpCount sat = sat_cost();
   ModuleDesign m{"collision_check", "kinematics, SAT units", {}, {}, {}};
   // A SAT unit: sat_multipliers multipliers and the adders and comparators of the test in the
@@ -121,20 +121,22 @@ ModuleDesign CollisionCheckModule::inventory() const {
       ceil_div(static_cast<std::int64_t>(cc.sat_multipliers) * sat.additions, sat.multiplies);
   const std::int64_t sat_cmps =
       ceil_div(static_cast<std::int64_t>(cc.sat_multipliers) * sat.comparisons, sat.multiplies);
-  m.parts.push_back({"SAT multipliers", Primitive::kMultiplier, U * S * cc.sat_multipliers});
-  m.parts.push_back({"SAT adders", Primitive::kAdder, U * S * sat_adders});
-  m.parts.push_back({"SAT comparators", Primitive::kComparator, U * S * sat_cmps});
+  m.parts.push_back(
+      {"SAT multipliers", Primitive::kMultiplier, units * sat_per_unit * cc.sat_multipliers});
+  m.parts.push_back({"SAT adders", Primitive::kAdder, units * sat_per_unit * sat_adders});
+  m.parts.push_back({"SAT comparators", Primitive::kComparator, units * sat_per_unit * sat_cmps});
   // SAT registers: the two OBBs and, per pipeline stage, the test's temporaries.
   m.parts.push_back(
       {"SAT registers", Primitive::kRegisterBit,
-       U * S *
+       units * sat_per_unit *
            (2 * obb_bits(ctx_.arch) + cc.sat_pipeline * kSatTemporaries * word_bits(ctx_.arch))});
   // Forward kinematics: fk_multipliers multipliers, adders in the 3/4 ratio of a 3x4 transform
-  // product (36 multiplies, 27 additions); the link OBBs it produces (at most D).
-  m.parts.push_back({"kinematics multipliers", Primitive::kMultiplier, U * cc.fk_multipliers});
+  // product (36 multiplies, 27 additions); the link OBBs it produces (one per built joint at most).
+  m.parts.push_back({"kinematics multipliers", Primitive::kMultiplier, units * cc.fk_multipliers});
   m.parts.push_back(
-      {"kinematics adders", Primitive::kAdder, U * ceil_div(3 * cc.fk_multipliers, 4)});
-  m.parts.push_back({"link OBB registers", Primitive::kRegisterBit, U * D * obb_bits(ctx_.arch)});
+      {"kinematics adders", Primitive::kAdder, units * ceil_div(3 * cc.fk_multipliers, 4)});
+  m.parts.push_back(
+      {"link OBB registers", Primitive::kRegisterBit, units * built_dof * obb_bits(ctx_.arch)});
   if (ctx_.arch.datapath.fixed()) {
     // Fixed point: a quarter-wave sine ROM per unit, read once for each joint's sine and once
     // for its cosine: row j holds entries j and j + 1, the two the interpolation needs (rows of
@@ -205,7 +207,7 @@ void CollisionCheckModule::request_dispatcher() {
 }
 
 void CollisionCheckModule::kinematics_stage(int unit) {
-  Unit& U = units_[static_cast<std::size_t>(unit)];
+  Unit& u = units_[static_cast<std::size_t>(unit)];
   const auto& cc = ctx_.arch.collision_check;
   const int cycles = 1 + (fk_multiplies() + cc.fk_multipliers - 1) / cc.fk_multipliers;
   for (;;) {
@@ -216,23 +218,23 @@ void CollisionCheckModule::kinematics_stage(int unit) {
       continue;
     }
     datapath_.link_obbs(p.q, p.links);
-    if (rom_reads_per_point_ > 0) U.rom_reads += rom_reads_per_point_;
+    if (rom_reads_per_point_ > 0) u.rom_reads += rom_reads_per_point_;
     actions_.count(check_point_);
     actions_.count(link_box_, static_cast<std::int64_t>(p.links.size()));
     for (Obb& link : p.links) link.half_extents.array() += p.margin;
-    U.kinematics->work(ctx_.clock, cycles);
-    U.to_gather->write(std::move(p));
+    u.kinematics->work(ctx_.clock, cycles);
+    u.to_gather->write(std::move(p));
   }
 }
 
 void CollisionCheckModule::gather_stage(int unit) {
-  Unit& U = units_[static_cast<std::size_t>(unit)];
+  Unit& u = units_[static_cast<std::size_t>(unit)];
   for (;;) {
-    Point p = U.to_gather->read();
+    Point p = u.to_gather->read();
     const std::int64_t t0 = ctx_.clock.now();
     gather(p, unit);
-    ctx_.trace.record("collision_check", U.gather_trace, "obstacle gather", t0, ctx_.clock.now());
-    U.to_load->write(std::move(p));
+    ctx_.trace.record("collision_check", u.gather_trace, "obstacle gather", t0, ctx_.clock.now());
+    u.to_load->write(std::move(p));
   }
 }
 
@@ -247,28 +249,28 @@ void CollisionCheckModule::start_task(TaskContext& task) {
 }
 
 void CollisionCheckModule::load_stage(int unit) {
-  Unit& U = units_[static_cast<std::size_t>(unit)];
+  Unit& u = units_[static_cast<std::size_t>(unit)];
   for (;;) {
-    Point p = U.to_load->read();
+    Point p = u.to_load->read();
     // Every candidate's OBB is an independent read at its obstacle's address (its ID), so the
     // reads share the memory's ports and, if it is banked, conflict by ID.
-    U.loads.clear();
+    u.loads.clear();
     for (const auto& c : p.candidates)
-      for (int id : c) U.loads.single(0, false, id);
+      for (int id : c) u.loads.single(0, false, id);
     const std::int64_t t0 = ctx_.clock.now();
-    obb_memory.access_chains(ctx_.clock, U.loads);
+    obb_memory.access_chains(ctx_.clock, u.loads);
     after_load(p, unit);
-    ctx_.trace.record("collision_check", U.load_trace, "OBB load", t0, ctx_.clock.now());
-    U.to_sat->write(std::move(p));
+    ctx_.trace.record("collision_check", u.load_trace, "OBB load", t0, ctx_.clock.now());
+    u.to_sat->write(std::move(p));
   }
 }
 
 void CollisionCheckModule::sat_stage(int unit) {
-  Unit& U = units_[static_cast<std::size_t>(unit)];
+  Unit& u = units_[static_cast<std::size_t>(unit)];
   const auto& cc = ctx_.arch.collision_check;
   const std::int64_t per_test = ceil_div(sat_cost().multiplies, cc.sat_multipliers);
   for (;;) {
-    Point p = U.to_sat->read();
+    Point p = u.to_sat->read();
     TaskContext& t = task();
     const std::int64_t t0 = ctx_.clock.now();
     ++t.stats.check_points;
@@ -292,8 +294,8 @@ void CollisionCheckModule::sat_stage(int unit) {
         }
       }
     }
-    U.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
-    ctx_.trace.record("collision_check", U.sat_trace, collided ? "SAT (collision)" : "SAT (free)",
+    u.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
+    ctx_.trace.record("collision_check", u.sat_trace, collided ? "SAT (collision)" : "SAT (free)",
                       t0, ctx_.clock.now());
     point_done(p, collided);
   }

@@ -10,19 +10,21 @@ namespace scalempa {
 GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& ctx)
     : GridEngineIf(name, ctx), memory("memory", "multires_hash_grid_memory") {
   uses(memory);
-  const double D = ctx.robot.dof();
+  // Work scales with the robot's DOF (the datapath's width, max_dof, sets only the inventory).
+  const double dof = ctx.robot.dof();
   const double levels = ctx.planner.features.multi_resolution ? ctx.planner.node_grid.levels : 1;
-  // A cell address: quantise (D subtractions, D multiplies), clamp (2D comparisons), hash (D
-  // multiplies, D - 1 additions). An insert updates the AABB (2D comparisons) and the node
-  // counter of every level. A level's density: a product over the dimensions and a comparison.
+  // A cell address: quantise (a subtraction and a multiply per DOF), clamp (two comparisons per
+  // DOF), hash (a multiply per DOF, dof - 1 additions). An insert updates the AABB (two
+  // comparisons per DOF) and the node counter of every level. A level's density: a product over
+  // the dimensions and a comparison.
   OperationCounts address, insert, select;
-  address.multiplies = 2 * D;
-  address.additions = 2 * D - 1;
-  address.comparisons = 2 * D;
-  insert.comparisons = 2 * D;
+  address.multiplies = 2 * dof;
+  address.additions = 2 * dof - 1;
+  address.comparisons = 2 * dof;
+  insert.comparisons = 2 * dof;
   insert.additions = levels;
   insert.register_bits_written = 32.0 * levels;
-  select.multiplies = D;
+  select.multiplies = dof;
   select.comparisons = 1;
   cell_address_ = actions_.declare("cell_addresses", address);
   node_insert_ = actions_.declare("node_inserts", insert);
@@ -30,20 +32,23 @@ GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& c
 }
 
 ModuleDesign GridSearchEngine::inventory() const {
-  const int D = ctx_.arch.max_dof;
-  const std::int64_t L = ctx_.arch.neighbor_search.lanes;
+  // The hardware is built for max_dof joints, whatever the robot has.
+  const int built_dof = ctx_.arch.max_dof;
+  const std::int64_t lanes = ctx_.arch.neighbor_search.lanes;
   const int levels = ctx_.planner.features.multi_resolution ? ctx_.planner.node_grid.levels : 1;
   ModuleDesign m{"neighbor_search", "Multi-resolution Grid Search Engine", {}, {}, {}};
-  // A cell-address unit per lane (quantise: D subtractors and D multipliers; clamp to the
-  // explored AABB: 2D comparators; hash sum x_i p_i: D multipliers, D - 1 adders). Ours.
-  m.parts.push_back({"cell-address multipliers", Primitive::kMultiplier, L * 2 * D});
-  m.parts.push_back({"cell-address adders", Primitive::kAdder, L * (2 * D - 1)});
-  m.parts.push_back({"cell-address clamp comparators", Primitive::kComparator, L * 2 * D});
-  // The explored region's AABB (2D words) with 2D comparators, one node counter per level, the
-  // per-level density (an iterative product: 1 multiplier, 1 comparator).
+  // A cell-address unit per lane, per built joint: quantise (a subtractor and a multiplier),
+  // clamp to the explored AABB (two comparators), hash sum x_i p_i (a multiplier; one adder
+  // less than joints). Ours.
+  m.parts.push_back({"cell-address multipliers", Primitive::kMultiplier, lanes * 2 * built_dof});
+  m.parts.push_back({"cell-address adders", Primitive::kAdder, lanes * (2 * built_dof - 1)});
   m.parts.push_back(
-      {"AABB tracker registers", Primitive::kRegisterBit, 2 * D * word_bits(ctx_.arch)});
-  m.parts.push_back({"AABB tracker comparators", Primitive::kComparator, 2 * D});
+      {"cell-address clamp comparators", Primitive::kComparator, lanes * 2 * built_dof});
+  // The explored region's AABB (two words per joint) with its comparators, one node counter per
+  // level, the per-level density (an iterative product: 1 multiplier, 1 comparator).
+  m.parts.push_back(
+      {"AABB tracker registers", Primitive::kRegisterBit, 2 * built_dof * word_bits(ctx_.arch)});
+  m.parts.push_back({"AABB tracker comparators", Primitive::kComparator, 2 * built_dof});
   m.parts.push_back({"node counters", Primitive::kRegisterBit, levels * 32});
   m.parts.push_back({"node counter adders", Primitive::kAdder, levels});
   m.parts.push_back({"level-select multiplier", Primitive::kMultiplier, 1});

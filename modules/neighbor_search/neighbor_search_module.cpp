@@ -24,23 +24,23 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
     distance_units_.push_back(ctx.unit("ns_distance" + std::to_string(u), "ns_distance"));
   steered_ = ctx.fifo<SearchJob>("ns_dedup", f.ns_dedup);
   dedup_unit_ = ctx.unit("ns.dedup", "ns_dedup");
-  // A distance: D differences squared and summed, one comparison with the best (or r_near); the
-  // candidate passes through the candidate buffer and updates the lane registers. Steering: the
+  // A distance: a difference per DOF squared and summed, one comparison with the best (or r_near);
+  // the candidate passes through the candidate buffer and updates the lane registers. Steering: the
   // difference, the reciprocal norm (Newton), the scaled step and the sum. Deduplication: cell
   // tags compared word by word.
-  const double D = ctx.robot.dof();
-  const double node_bits = kIdBits + D * word_bits(ctx_.arch);
+  const double dof = ctx.robot.dof();
+  const double node_bits = kIdBits + dof * word_bits(ctx_.arch);
   OperationCounts distance, steer, dedup;
-  distance.multiplies = D;
-  distance.additions = 2 * D - 1;
+  distance.multiplies = dof;
+  distance.additions = 2 * dof - 1;
   distance.comparisons = 1;
   distance.buffer_bits_written = node_bits;
   distance.buffer_bits_read = node_bits;
   distance.register_bits_written = 32.0 + kIdBits;
-  steer.multiplies = D + 2;
-  steer.additions = 2 * D + 1;
-  steer.register_bits_written = D * word_bits(ctx_.arch);
-  dedup.comparisons = D;
+  steer.multiplies = dof + 2;
+  steer.additions = 2 * dof + 1;
+  steer.register_bits_written = dof * word_bits(ctx_.arch);
+  dedup.comparisons = dof;
   distance_ = actions_.declare("distance_evals", distance);
   steer_ = actions_.declare("steers", steer);
   dedup_pair_ = actions_.declare("dedup_pairs", dedup);
@@ -57,33 +57,34 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
 }
 
 ModuleDesign NeighborSearchModule::inventory() const {
-  const int D = ctx_.arch.max_dof;
-  const int config_bits = D * word_bits(ctx_.arch);
+  const int built_dof = ctx_.arch.max_dof;  // joints the datapath is built for
+  const int config_bits = built_dof * word_bits(ctx_.arch);
   const auto& ns = ctx_.arch.neighbor_search;
   const auto& f = ctx_.arch.fifos;
-  const std::int64_t L = ns.lanes;
-  const std::int64_t U = ns.distance_units;
+  const std::int64_t lanes = ns.lanes;
+  const std::int64_t units = ns.distance_units;
   const std::int64_t md = ns.distance_multipliers;
   const int lc = ctx_.arch.memories.multires_hash_grid.local_capacity;
   ModuleDesign m{"neighbor_search", "lanes, shared distance units, deduplication", {}, {}, {}};
   // Per distance unit: m multipliers, m subtractors, an m-input adder tree and an accumulator,
   // and two comparators (its distances against the best or r_near, and its task's result into
-  // the lane's best). Per lane: a steering unit (D scaling multipliers, a Newton reciprocal
-  // square root: 2 multipliers and 1 adder; the difference and the sum: 2D adders). Ours.
-  m.parts.push_back({"distance multipliers", Primitive::kMultiplier, U * md});
-  m.parts.push_back({"distance adders", Primitive::kAdder, U * 2 * md});
-  m.parts.push_back({"nearest / radius comparators", Primitive::kComparator, U * 2});
-  m.parts.push_back({"steering multipliers", Primitive::kMultiplier, L * (D + 2)});
-  m.parts.push_back({"steering adders", Primitive::kAdder, L * (2 * D + 1)});
+  // the lane's best). Per lane: a steering unit (a scaling multiplier per built joint, a Newton
+  // reciprocal square root: 2 multipliers and 1 adder; the difference and the sum: two adders per
+  // joint). Ours.
+  m.parts.push_back({"distance multipliers", Primitive::kMultiplier, units * md});
+  m.parts.push_back({"distance adders", Primitive::kAdder, units * 2 * md});
+  m.parts.push_back({"nearest / radius comparators", Primitive::kComparator, units * 2});
+  m.parts.push_back({"steering multipliers", Primitive::kMultiplier, lanes * (built_dof + 2)});
+  m.parts.push_back({"steering adders", Primitive::kAdder, lanes * (2 * built_dof + 1)});
   // Lane registers: accumulator and best distance (32 bits each), best ID, x_new.
   m.parts.push_back(
-      {"lane registers", Primitive::kRegisterBit, L * (2 * 32 + kIdBits + config_bits)});
+      {"lane registers", Primitive::kRegisterBit, lanes * (2 * 32 + kIdBits + config_bits)});
   // The candidates of one Grid Memory entry, double-buffered between collection and distance:
   // 2 x local_capacity node records (ID + configuration).
   m.parts.push_back(
-      {"candidate buffers", Primitive::kFifoBit, L * 2 * lc * (kIdBits + config_bits)});
-  // Deduplication: one D-word cell-tag compare per cycle.
-  m.parts.push_back({"dedup tag comparators", Primitive::kComparator, D});
+      {"candidate buffers", Primitive::kFifoBit, lanes * 2 * lc * (kIdBits + config_bits)});
+  // Deduplication: one cell-tag compare of a word per joint per cycle.
+  m.parts.push_back({"dedup tag comparators", Primitive::kComparator, built_dof});
   // A stage FIFO entry: the job (kind, candidate), the query, the nearest ID and its distance.
   const int stage_bits = kIdBits + config_bits + kIdBits + 32;
   for (int l = 0; l < ns.lanes; ++l) {

@@ -8,13 +8,13 @@ namespace scalempa {
 
 SamplingModule::SamplingModule(sc_core::sc_module_name name, BuildContext& ctx)
     : SamplingIf(name, ctx), unit_(ctx.unit("sampling", "sampling")) {
-  const double D = ctx.robot.dof();
+  const double dof = ctx.robot.dof();
   OperationCounts sample, pair;
   // One register update per joint and one for the goal-bias decision (each register's 16-step
   // next-state network, models/sampling/lfsr_sample_stream.h).
-  sample.lfsr_steps = D + 1;
-  pair.additions = D;    // |a_i - b_i| per dimension
-  pair.comparisons = D;  // against the filter distance
+  sample.lfsr_steps = dof + 1;
+  pair.additions = dof;    // |a_i - b_i| per dimension
+  pair.comparisons = dof;  // against the filter distance
   sample_ = actions_.declare("samples", sample);
   filter_pair_ = actions_.declare("filter_pairs", pair);
   SC_THREAD(run);

@@ -29,7 +29,7 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
   cost_compare_ = actions_.declare("cost_compares", compare);
   cost_update_ = actions_.declare("cost_updates", update);
   if (ctx.planner.reexecute_stale) {
-    // A stale check: a D-dimensional squared distance and its compare (with x_nearest's
+    // A stale check: a squared distance over the robot's DOF and its compare (with x_nearest's
     // distance or r_near^2), on the validation unit.
     OperationCounts pair;
     pair.multiplies = ctx.robot.dof();
@@ -47,26 +47,29 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
 }
 
 ModuleDesign TreeRefinementModule::inventory() const {
-  const int config_bits = ctx_.arch.max_dof * word_bits(ctx_.arch);
+  const int built_dof = ctx_.arch.max_dof;
+  const int config_bits = built_dof * word_bits(ctx_.arch);
   const int lc = ctx_.arch.memories.multires_hash_grid.local_capacity;
-  // The batch buffer's candidates: N for each of the D batches in flight.
-  const std::int64_t N = static_cast<std::int64_t>(ctx_.planner.samples_per_batch) *
-                         ctx_.arch.tree_refinement.speculation_depth;
+  // The batch buffer holds every candidate in flight: a batch's samples (batch_size(): one for
+  // the serial variant, whose planner draws one sample per batch) for each of the
+  // speculation_depth batches started before the oldest commits.
+  const std::int64_t buffered = static_cast<std::int64_t>(ctx_.planner.batch_size()) *
+                                ctx_.arch.tree_refinement.speculation_depth;
   const int cost_units = ctx_.arch.tree_refinement.cost_units;
   ModuleDesign m{"tree_refinement", "cost units, batch buffer, tree-update logic", {}, {}, {}};
   m.parts.push_back({"cost adders", Primitive::kAdder, cost_units});
   m.parts.push_back({"cost comparators", Primitive::kComparator, cost_units});
   m.parts.push_back({"parent / cost registers", Primitive::kRegisterBit, 2 * 32 + kIdBits});
-  // The batch buffer: D x N candidates, each x_new, x_nearest, its cost and its neighbour list
-  // (2 x local_capacity IDs with their costs).
+  // Each buffered candidate: x_new, x_nearest, its cost and its neighbour list (2 x
+  // local_capacity IDs with their costs).
   m.parts.push_back({"batch buffer", Primitive::kFifoBit,
-                     N * (config_bits + kIdBits + 32 + 2 * lc * (kIdBits + 32))});
+                     buffered * (config_bits + kIdBits + 32 + 2 * lc * (kIdBits + 32))});
   if (ctx_.planner.reexecute_stale) {
-    // The validation unit: one D-dimensional distance per cycle (D multipliers, D subtractors,
-    // a D-input adder tree) and its comparator. Ours: MOPED does not describe its check.
-    const int D = ctx_.arch.max_dof;
-    m.parts.push_back({"validation multipliers", Primitive::kMultiplier, D});
-    m.parts.push_back({"validation adders", Primitive::kAdder, 2 * D - 1});
+    // The validation unit: one squared distance over the built DOF per cycle (a multiplier and
+    // a subtractor per joint, an adder tree) and its comparator. Ours: MOPED does not describe
+    // its check.
+    m.parts.push_back({"validation multipliers", Primitive::kMultiplier, built_dof});
+    m.parts.push_back({"validation adders", Primitive::kAdder, 2 * built_dof - 1});
     m.parts.push_back({"validation comparator", Primitive::kComparator, 1});
   }
   return m;

@@ -456,5 +456,36 @@ TEST_F(PowerDesign, TheDatapathWordScalesArithmeticAndValueWordsNotAddresses) {
   EXPECT_LT(w16.area_um2, w32.area_um2);
 }
 
+// Tree Refinement's batch buffer in bits, from the built inventory.
+std::int64_t batch_buffer_bits(const Overrides& overrides) {
+  const DesignDescription d = describe(baxter(overrides));
+  for (const ModuleDesign& m : d.design.modules) {
+    if (m.name != "tree_refinement") continue;
+    for (const Part& p : m.parts) {
+      if (p.name == "batch buffer") return p.count;
+    }
+  }
+  ADD_FAILURE() << "no batch buffer in tree_refinement";
+  return 0;
+}
+
+TEST_F(PowerDesign, TheBatchBufferHoldsTheCandidatesInFlight) {
+  // The serial variant's planner draws one sample per batch, so its buffer holds one candidate
+  // per batch in flight whatever samples_per_batch says; the speculative one holds a batch's.
+  const auto serial = [](const char* samples) {
+    return batch_buffer_bits({{"architecture.tree_refinement.variant", "serial"},
+                              {"planner.samples_per_batch", samples}});
+  };
+  const std::int64_t one = batch_buffer_bits({{"planner.samples_per_batch", "1"}});
+  ASSERT_GT(one, 0);
+  EXPECT_EQ(serial("2"), one);
+  EXPECT_EQ(serial("8"), one);
+  EXPECT_EQ(batch_buffer_bits({{"planner.samples_per_batch", "8"}}), 8 * one);
+  // Depth batches in flight: twice the depth, twice the buffer.
+  EXPECT_EQ(batch_buffer_bits({{"planner.samples_per_batch", "1"},
+                               {"architecture.tree_refinement.speculation_depth", "4"}}),
+            2 * one);
+}
+
 }  // namespace
 }  // namespace scalempa::simtest
