@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Re-runs the commands behind docs/design-space.md's success table: the default design on
+# Re-runs the commands behind docs/user-guide/design-space.md's success table: the default design on
 # RRT*-certified sets of every setting (evaluate's accelerator part), then, on each setting it
 # solves less than 95% of, the same tasks with the tree and node-grid memories 2x, 4x and 16x as
 # large, and at 16x with 5x the iteration budget. Writes docs/results/success-per-setting.md.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Re-runs the commands behind docs/design-space.md's numbers and writes their tables to
+# Re-runs the commands behind docs/user-guide/design-space.md's numbers and writes their tables to
 # docs/results/: the parallelism factor on certified tasks (bench-sim), memory-port sweeps on the
 # drone and the ViperX 300 paired against the default 2 ports (sweep + sweep collect --baseline),
 # resource sensitivity (bench-resources) on both, and compare of a report with itself. Takes

@@ -108,9 +108,9 @@ TEST_F(SimTest, GridAabbTestTimeFollowsItsTesters) {
   EXPECT_GT(cycles("architecture.collision_check.box_testers", "1", "grid", "viperx300"), arm);
 }
 
-// Obstacle-cell generation binds the default design on the arms (the README's comparison with
-// the MOPED-like design): two cell lanes make the ViperX 300 run faster, and the plan is the same
-// (cell_lanes is timing only).
+// Obstacle-cell generation binds the default design on the arms (docs/model/prior-accelerators.md
+// compares it with the MOPED-like design): two cell lanes make the ViperX 300 run faster, and the
+// plan is the same (cell_lanes is timing only).
 TEST_F(SimTest, GridCellLanesSpeedTheCellStageWhereItBinds) {
   fresh_context();
   const RunConfig one = load_config("viperx300", {}, 1);
