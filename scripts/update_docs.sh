@@ -296,6 +296,7 @@ recipe_datapath-plans() {
   echo '$ scalempa plan configs/ROBOT.yaml --tasks ROBOT.json --planner grid --nn-check --no-wall-time --set architecture.datapath.format=fixed --set architecture.datapath.bits=B --report ROBOT-B.json'
   echo '```'
   echo
+  # shellcheck disable=SC2016  # backquotes are markdown here
   echo 'SETTING: `--workspace 160 --obstacles 40` for the drone, `--obstacles 15` for the arms.'
   for robot in drone viperx300 rozum baxter; do
     if [[ $robot == drone ]]; then setting="--workspace 160 --obstacles 40"; else setting="--obstacles 15"; fi
@@ -322,7 +323,7 @@ for robot, label in names.items():
         print(f"| {label if i == 0 else ''} | {'float' if w == 'float' else 'fixed ' + w} "
               f"| {s['success_rate']:.2f} | {cost:.2f} | {its / len(r['tasks']):.0f} "
               f"| {st.get('nn_exact_match_rate', float('nan')):.3f} "
-              f"| {st.get('sat_candidates_per_obb', float('nan')):.3f} | {st['sat_tests'] / its:.2f} |")
+              f"| {st['sat_candidates_per_obb']['mean']:.3f} | {st['sat_tests'] / its:.2f} |")
 PY
 }
 
