@@ -4,7 +4,7 @@
 # After a build, checks that every file the build took from the system belongs to a Debian
 # package that scripts/setup.sh installs (PACKAGE_LIST, default scripts/packages.txt) or to one
 # those packages depend on, so that a clean Debian 12 machine running scripts/setup.sh gets it.
-# (Issue 8: libompl-dev's omplConfig.cmake links -lboost_serialization, whose -dev package
+# (libompl-dev's omplConfig.cmake links -lboost_serialization, whose -dev package
 # libompl-dev does not depend on; --no-install-recommends kept it out.)
 #
 # The files, all outside the source tree and BUILD_DIR:

@@ -12,7 +12,7 @@
 # CALIBRATION, once, at primitive level, against the paper's default design (Sec. V-B: 0.88 mm^2,
 # 89.09 mW, 202 KB SRAM, 486 multipliers, 562 adders; parallelism 2), as the design stood then
 # (one batch in flight, Ericson's SAT, one-lane distances); later designs are evaluated with
-# these primitives, not refitted (issue 10 notes the drift). Our default memories hold
+# these primitives, not refitted (docs/model/power.md shows the drift). Our default memories hold
 # 356.5 KB (node grid 184, obstacle grid 77, tree 88, OBBs 7.5), so the primitives were fitted on
 # configs/{drone,viperx300,rozum,baxter}.yaml (5 tasks each) with the memories cut to the paper's
 # size, 197.75 KB:

@@ -1,5 +1,5 @@
 #pragma once
-// The arithmetic of the datapath (issue 13; the paper's is 16-bit, "the same numerical precision
+// The arithmetic of the datapath (the paper's is 16-bit, "the same numerical precision
 // as MOPED"). `float`: double precision, charged as 16-bit units. `fixed`: configurations,
 // distances and costs (models/fixed/config_words.h), forward kinematics
 // (models/fixed/fixed_kinematics.h) and the SAT (models/fixed/fixed_sat.h) compute in

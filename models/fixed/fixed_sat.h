@@ -1,7 +1,7 @@
 #pragma once
 // The separating-axis test of models/geometry/sat.h on a fixed-point datapath of `bits`-wide
 // words, made conservative: it may call a pair that does not collide "overlapping", never a pair
-// that collides "separated". (Issue 13: the paper's 16-bit datapath.)
+// that collides "separated". (The paper's 16-bit datapath.)
 //
 // Formats (models/fixed/fixed_format.h): box centres in a word for the coordinate range;
 // rotation entries in a word for [-1.5, 1.5]; every other length (the centres' difference, its

@@ -73,7 +73,7 @@ double obstacle_cell_side(const Robot& robot, const std::vector<Obb>& obstacles,
   // A link box's size is its largest full extent: a long arm link's length, the drone's width.
   // A link's AABB then spans at most two cells per axis, which bounds obstacle-cell generation;
   // the thickness, tried first, made a link span 14 cells on the arms and bound their runs on
-  // cell generation (the note of issue 12 has the measurements).
+  // cell generation.
   double cell = 0;
   for (const Obb& b : robot.link_obbs(Config::Zero(robot.dof())))
     cell = std::max(cell, 2 * b.half_extents.maxCoeff());

@@ -1,7 +1,7 @@
 // scalempa bench-resources CONFIG [--tasks N] [--no-certify] [-j N] [--out FILE.md] [--json FILE]
 //                          [--set ...]
 //
-// A benchmark, not a test (issue 10): the resource sensitivity of one design. On N certified
+// A benchmark, not a test: the resource sensitivity of one design. On N certified
 // tasks of the config's setting (default 20, top/cli/certified_tasks.h; --no-certify: the
 // config's generated tasks) it runs the design as configured, then with each resource halved and
 // doubled (every memory's ports and latency, the lanes and units of every module, every FIFO's
