@@ -3,18 +3,29 @@
 namespace scalempa {
 namespace {
 
-struct Move {
-  const char* from;  // a section prefix, with its trailing dot
-  const char* to;
-  bool sizes_only;  // only the hash-memory size keys moved
+enum class Moved {
+  kSection,    // a section and every key in it
+  kSizesOnly,  // only the hash-memory size keys of a section
+  kKey,        // one key
 };
 
-// December 2026: each memory subsystem got one config section (ports, latency and sizes).
+struct Move {
+  const char* from;  // a section prefix with its trailing dot, or (kKey) the key's path
+  const char* to;
+  Moved what;
+};
+
 constexpr Move kMoves[] = {
-    {"planner.node_grid.", "architecture.memories.multires_hash_grid.", true},
-    {"planner.obstacle_grid.", "architecture.memories.obstacle_hash_grid.", true},
-    {"architecture.memories.node_grid.", "architecture.memories.multires_hash_grid.", false},
-    {"architecture.memories.obstacle_grid.", "architecture.memories.obstacle_hash_grid.", false},
+    // December 2026: each memory subsystem got one config section (ports, latency and sizes).
+    {"planner.node_grid.", "architecture.memories.multires_hash_grid.", Moved::kSizesOnly},
+    {"planner.obstacle_grid.", "architecture.memories.obstacle_hash_grid.", Moved::kSizesOnly},
+    {"architecture.memories.node_grid.", "architecture.memories.multires_hash_grid.",
+     Moved::kSection},
+    {"architecture.memories.obstacle_grid.", "architecture.memories.obstacle_hash_grid.",
+     Moved::kSection},
+    // The box testers serve the grid variant's AABB stage too, no longer the mbr_tree's alone.
+    {"architecture.collision_check.mbr_box_testers", "architecture.collision_check.box_testers",
+     Moved::kKey},
 };
 
 bool is_size_key(const std::string& k) {
@@ -27,11 +38,16 @@ std::string moved_key_hint(const std::string& path) {
   for (const Move& m : kMoves) {
     const std::string from = m.from;
     const std::string to = m.to;
+    if (m.what == Moved::kKey) {
+      if (path == from) return "; it moved to " + to;
+      continue;
+    }
     // The whole section moved (an old section name on its own).
-    if (!m.sizes_only && path + "." == from) return "; it moved to " + to.substr(0, to.size() - 1);
+    if (m.what == Moved::kSection && path + "." == from)
+      return "; it moved to " + to.substr(0, to.size() - 1);
     if (path.compare(0, from.size(), from) != 0) continue;
     const std::string key = path.substr(from.size());
-    if (m.sizes_only && !is_size_key(key)) continue;
+    if (m.what == Moved::kSizesOnly && !is_size_key(key)) continue;
     return "; it moved to " + to + key;
   }
   return {};

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
@@ -68,6 +69,37 @@ std::string Resolution::looked_list() const {
   return s;
 }
 
+std::string Resolution::not_found_note(const std::string& folder) const {
+  std::string names;
+  for (const auto& n : known) names += (names.empty() ? "" : ", ") + n;
+  const std::string kind = folder == "robots" ? "robots"
+                           : folder == "arch" ? "architectures"
+                           : folder == "tech" ? "technology tables"
+                                              : "names";
+  return "(" + (names.empty() ? "" : "known " + kind + ": " + names + "; ") + "looked for " +
+         looked_list() + ")";
+}
+
+namespace {
+
+// The names (NAME for NAME.yaml) in the folders of `looked`, sorted, each once.
+std::vector<std::string> names_beside(const std::vector<std::string>& looked) {
+  std::set<std::string> names;
+  for (const auto& file : looked) {
+    std::error_code ec;
+    for (auto it = fs::directory_iterator(fs::path(file).parent_path(), ec);
+         !ec && it != fs::directory_iterator(); it.increment(ec)) {
+      const fs::path p = it->path();
+      if (p.extension() == ".yaml" && is_regular_file_quiet(p.string()) &&
+          one_line(p.stem().string()) == p.stem().string())
+        names.insert(p.stem().string());
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
+}  // namespace
+
 Resolution resolve_config(const ConfigReference& ref) {
   Resolution r;
   std::vector<fs::path> tried_abs;
@@ -99,6 +131,7 @@ Resolution resolve_config(const ConfigReference& ref) {
   const std::string env = env_config_dir();
   if (!env.empty()) consider(fs::path(env) / file, "SCALEMPA_CONFIG_DIR");
   consider(fs::path(ref.data_dir) / file, "data dir");
+  if (!r.ok()) r.known = names_beside(r.looked);
   return r;
 }
 

@@ -37,8 +37,11 @@ struct Resolution {
                                     // data dir
   std::vector<std::string> looked;  // every place tried, in order
   bool ok() const { return !path.empty(); }
+  std::vector<std::string> known;  // a name not found: the names the folders looked in hold
   // "a, b, c": the places tried, for an error message.
   std::string looked_list() const;
+  // "(known robots: a, b; looked for x, y)": why a name was not found, for an error message.
+  std::string not_found_note(const std::string& folder) const;
 };
 
 Resolution resolve_config(const ConfigReference& ref);

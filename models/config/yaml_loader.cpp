@@ -324,7 +324,7 @@ bool YamlLoader::begin_section(const char* key, const char* ref_dir) {
     const Resolution found = resolve_config(ref);
     if (!found.ok()) {
       fail(node, source, path,
-           "cannot find " + quote_value(ref.name) + " (looked for " + found.looked_list() + ")");
+           "cannot find " + quote_value(ref.name) + " " + found.not_found_note(ref.folder));
     }
     std::string named_by = source;
     if (!typed && !node.Mark().is_null()) named_by += ":" + std::to_string(node.Mark().line + 1);
@@ -351,7 +351,12 @@ void YamlLoader::check_unknown_keys(const Frame& f) const {
     std::string known;
     for (const auto& s : f.seen) known += (known.empty() ? "" : ", ") + s;
     const std::string path = f.path.empty() ? k : f.path + "." + k;
-    fail(it->first, f.file, path, "unknown key (known here: " + known + ")" + moved_key_hint(path));
+    const std::string moved = moved_key_hint(path);
+    // The likely typo first, then the whole section's keys.
+    const std::string guess = moved.empty() ? did_you_mean(closest_keys(k, f.seen)) : "";
+    fail(it->first, f.file, path,
+         "unknown key (" + (guess.empty() ? "" : guess + " ") + "known here: " + known + ")" +
+             moved);
   }
 }
 
@@ -407,13 +412,15 @@ void YamlLoader::check(bool ok, const char* key, const std::string& what) {
   fail(f.node, f.file, path, what);
 }
 
-void YamlLoader::finish() {
+void YamlLoader::finish(const std::function<std::vector<std::string>()>& known_paths) {
   check_unknown_keys(stack_.front());
   if (!overrides_) return;
   for (const auto& [k, v] : *overrides_) {
     if (std::find(used_overrides_.begin(), used_overrides_.end(), k) == used_overrides_.end()) {
-      throw InputError(set_source(k, v) + ": " + cut_value(k) + ": unknown key" +
-                       moved_key_hint(k));
+      const std::string moved = moved_key_hint(k);
+      const std::string guess = moved.empty() ? did_you_mean(closest_keys(k, known_paths())) : "";
+      throw InputError(set_source(k, v) + ": " + cut_value(k) + ": unknown key" + moved +
+                       (guess.empty() ? "" : " (" + guess + ")"));
     }
   }
 }

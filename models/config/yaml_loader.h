@@ -1,5 +1,6 @@
 #pragma once
 // Fills a config struct from a YAML file through its visit(), checking every key.
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -8,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "models/config/key_origins.h"
+#include "models/config/key_suggestions.h"
 #include "models/config/resolve_config.h"
 #include "models/config/visitor.h"
 
@@ -77,7 +79,7 @@ class YamlLoader : public ConfigVisitor {
     YamlLoader loader(file, parse_file(file), data_dir, overrides);
     loader.sources_ = sources;
     target.visit(loader);
-    loader.finish();
+    loader.finish([&target] { return key_paths(target); });
     if (origins) *origins = loader.origins_;
   }
 
@@ -96,8 +98,9 @@ class YamlLoader : public ConfigVisitor {
 
   void check(bool ok, const char* key, const std::string& what) override;
 
-  // Checks the root's keys and the overrides once the whole struct has been visited.
-  void finish();
+  // Checks the root's keys and the overrides once the whole struct has been visited;
+  // `known_paths` gives every key of the struct, for the suggestions of an unknown --set.
+  void finish(const std::function<std::vector<std::string>()>& known_paths);
 
  protected:
   bool begin_section(const char* key, const char* ref_dir) override;

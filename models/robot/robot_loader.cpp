@@ -14,8 +14,8 @@ RobotSpec load_robot_spec(const std::string& name_or_path, const std::string& da
   ref.data_dir = data_dir;
   const Resolution found = resolve_config(ref);
   if (!found.ok()) {
-    throw InputError("--robot " + name_or_path + ": no such robot (looked for " +
-                     found.looked_list() + ")");
+    throw InputError("--robot " + name_or_path + ": no such robot " +
+                     found.not_found_note(ref.folder));
   }
   RobotSpec spec;
   YamlLoader::load(found.path, spec, data_dir);

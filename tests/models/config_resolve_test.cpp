@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -241,18 +242,29 @@ TEST_F(CopiedConfigs, ANameFoundNowhereIsOneLineListingWhereItLooked) {
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(error_line_problem(r.err, command_sources({"check-config", "copy/typo.yaml"})), "")
       << r.err;
+  // The names the folders looked in hold: the copy's and the data folder's (the same files).
+  const auto known = [](const std::string& folder) {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(fs::path(configs()) / folder))
+      if (e.path().extension() == ".yaml") names.insert(e.path().stem().string());
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    return list;
+  };
   EXPECT_EQ(r.err,
             "scalempa: error: copy/typo.yaml:2: architecture: cannot find 'scalemap' "
-            "(looked for copy/arch/scalemap.yaml, elsewhere/arch/scalemap.yaml, " +
+            "(known architectures: " +
+                known("arch") +
+                "; looked for copy/arch/scalemap.yaml, elsewhere/arch/scalemap.yaml, " +
                 data_config_dir() + "/arch/scalemap.yaml)\n");
   // A typo in a --set: blamed on the --set.
   const ProcResult set =
       scalempa({"check-config", "copy/drone.yaml", "--set", "robot=dron"}, 20, o.cwd);
   EXPECT_EQ(set.exit_code, 2);
   EXPECT_EQ(set.err,
-            "scalempa: error: --set robot=dron: robot: cannot find 'dron' (looked for "
-            "copy/robots/dron.yaml, " +
-                data_config_dir() + "/robots/dron.yaml)\n");
+            "scalempa: error: --set robot=dron: robot: cannot find 'dron' (known robots: " +
+                known("robots") + "; looked for copy/robots/dron.yaml, " + data_config_dir() +
+                "/robots/dron.yaml)\n");
 }
 
 }  // namespace
