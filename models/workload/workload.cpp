@@ -15,6 +15,16 @@ Workload load_workload(const RunConfig& config, const std::string& tasks_file,
   const std::string file = tasks_file.empty() ? config.workload.tasks_file : tasks_file;
   if (!file.empty()) {
     TaskSet set = load_task_set(file);
+    // First: another robot's file fails every later check (an arm's file holds no drone
+    // workspace) with a message that does not say the robot is wrong.
+    if (set.robot != config.robot.name) {
+      std::string named_at = config.origins.source("robot");
+      for (const ConfigSource& s : config.sources)
+        if (s.role == "robot") named_at = s.named_by;
+      throw InputError(file + ": robot: the tasks are for " + quote_value(set.robot) +
+                       ", the config's robot is " + quote_value(config.robot.name) + " (named at " +
+                       named_at + ")");
+    }
     Robot robot = [&] {
       try {
         return Robot::from_spec(config.robot, set.setting.workspace);
