@@ -9,65 +9,32 @@
 
 #include "models/util/input_error.h"
 #include "models/util/output_files.h"
+#include "top/cli/args.h"
+#include "top/cli/command_options.h"
 #include "top/cli/commands.h"
 
 namespace {
 
-struct Command {
-  int (*run)(int, char**);
-  const char* usage;
-};
-
-const std::map<std::string, Command>& commands() {
-  static const std::map<std::string, Command> table = {
-      {"gen-tasks",
-       {scalempa::cmd_gen_tasks,
-        "gen-tasks --robot NAME [--workspace SIDE] --obstacles M --tasks N --seed S --out FILE "
-        "[--axis-aligned] [--max-tries K] [--certify [--certify-planner rrtstar|rrtconnect] "
-        "[--config CONFIG] [--set key.path=value ...] [--certify-iterations I] [--certify-time S] "
-        "[--max-draws D]]"}},
-      {"check-config",
-       {scalempa::cmd_check_config, "check-config CONFIG [--set key.path=value ...] [--keys]"}},
-      {"netlist",
-       {scalempa::cmd_netlist, "netlist CONFIG [--dot FILE] [--set key.path=value ...]"}},
-      {"run",
-       {scalempa::cmd_run,
-        "run CONFIG [--tasks FILE] --report FILE [--vcd FILE] [--trace FILE] "
-        "[--trace-window TASK[:FIRST-LAST]] [--ompl-db FILE] [--no-wall-time] "
-        "[--set key.path=value ...]"}},
-      {"plan",
-       {scalempa::cmd_plan,
-        "plan CONFIG [--tasks FILE] --planner tree|tree-brute|grid|ompl --report FILE [--nn-check] "
-        "[--csv FILE] [--ompl-db FILE] [--no-wall-time] [--set key.path=value ...]"}},
-      {"bench-sim",
-       {scalempa::cmd_bench_sim,
-        "bench-sim [--tasks N] [--no-certify] [-j N] [--parallelism 1,2,4,8] [--out FILE.md] "
-        "[--json FILE]"}},
-      {"bench-resources",
-       {scalempa::cmd_bench_resources,
-        "bench-resources CONFIG [--tasks N] [--no-certify] [-j N] [--out FILE.md] [--json FILE] "
-        "[--set key.path=value ...]"}},
-      {"evaluate",
-       {scalempa::cmd_evaluate,
-        "evaluate [--tasks-per-setting K] [-j N] [--out DIR] [--parts P,...] [--robots R,...] "
-        "[--ompl-db FILE] [--no-plots]"}},
-      {"bench-planners",
-       {scalempa::cmd_bench_planners,
-        "bench-planners [--tasks N] [--seed S] [--planners tree,grid,ompl] "
-        "[--settings all|drone|arms|ROBOT] [--out FILE.md] [--json FILE]"}},
-      {"compare", {scalempa::cmd_compare, "compare A.json B.json [--json FILE]"}},
-      {"sweep",
-       {scalempa::cmd_sweep,
-        "sweep SWEEP.yaml [-j N] [--out DIR] [--resume] [--emit slurm|parallel] "
-        "[--max-array-size N] [--ompl-db FILE] | sweep collect DIR [--ompl-db FILE] [--baseline "
-        "POINT]"}},
+// Each command's entry; its options are its table in top/cli/command_options.cpp.
+const std::map<std::string, int (*)(int, char**)>& commands() {
+  static const std::map<std::string, int (*)(int, char**)> table = {
+      {"gen-tasks", scalempa::cmd_gen_tasks},
+      {"check-config", scalempa::cmd_check_config},
+      {"netlist", scalempa::cmd_netlist},
+      {"run", scalempa::cmd_run},
+      {"plan", scalempa::cmd_plan},
+      {"bench-sim", scalempa::cmd_bench_sim},
+      {"bench-resources", scalempa::cmd_bench_resources},
+      {"evaluate", scalempa::cmd_evaluate},
+      {"bench-planners", scalempa::cmd_bench_planners},
+      {"compare", scalempa::cmd_compare},
+      {"sweep", scalempa::cmd_sweep},
   };
   return table;
 }
 
-void usage(std::ostream& out) {
-  out << "usage: scalempa COMMAND ...\n";
-  for (const auto& [name, c] : commands()) out << "  scalempa " << c.usage << "\n";
+bool is_help(const char* a) {
+  return std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0 || std::strcmp(a, "help") == 0;
 }
 
 }  // namespace
@@ -86,8 +53,16 @@ int main(int argc, char** argv) {
     std::cerr << "usage: scalempa COMMAND ... (`scalempa help` lists the commands and options)\n";
     return 2;
   }
-  if (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
-    usage(std::cout);
+  if (is_help(argv[1])) {
+    // `scalempa help CMD`: that command's help.
+    int first_unused = 0;
+    const scalempa::CommandSpec* spec =
+        argc >= 3 ? scalempa::command_spec_of(argc - 1, argv + 1, &first_unused) : nullptr;
+    std::cout << (spec ? scalempa::command_help(*spec) : scalempa::global_usage());
+    return 0;
+  }
+  if (std::strcmp(argv[1], "--version") == 0) {
+    std::cout << scalempa::version_text();
     return 0;
   }
   const auto it = commands().find(argv[1]);
@@ -97,7 +72,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return it->second.run(argc, argv);
+    // The command's options are read once here, so that `CMD ... --help` prints its help (and
+    // an unknown option is refused) before the command does anything.
+    int first = 2;
+    const scalempa::CommandSpec* spec = scalempa::command_spec_of(argc, argv, &first);
+    if (spec && scalempa::Args(argc, argv, first, *spec).help()) {
+      std::cout << scalempa::command_help(*spec);
+      return 0;
+    }
+    return it->second(argc, argv);
   } catch (const scalempa::InputError& e) {
     std::cerr << "scalempa: error: " << scalempa::one_line(e.what()) << "\n";
     return 2;

@@ -7,8 +7,15 @@
 
 namespace scalempa {
 
-Args::Args(int argc, char** argv, int first, const std::set<std::string>& with_value,
-           const std::set<std::string>& switches) {
+Args::Args(int argc, char** argv, int first, const CommandSpec& spec) {
+  const auto with_value = [&spec](const std::string& a) {
+    const OptionSpec* o = spec.find(a);
+    return o != nullptr && !o->value.empty() && a != "--set";
+  };
+  const auto is_switch = [&spec](const std::string& a) {
+    const OptionSpec* o = spec.find(a);
+    return o != nullptr && o->value.empty();
+  };
   // The command (and a subcommand such as "sweep collect"), to name in an empty argument's error.
   std::string command;
   for (int i = 1; i < first && i < argc; ++i) command += (i > 1 ? " " : "") + std::string(argv[i]);
@@ -16,25 +23,42 @@ Args::Args(int argc, char** argv, int first, const std::set<std::string>& with_v
     const std::string a = argv[i];
     // Options are --long, or a short one a command names itself (-j); anything else is
     // positional (a config path may well start with one dash).
-    if (a.rfind("--", 0) != 0 && !with_value.count(a) && !switches.count(a)) {
+    if (a.rfind("--", 0) != 0 && !with_value(a) && !is_switch(a) && a != "-h") {
       // An empty name would reach a file or folder check that can only say ": not a ...".
       if (a.empty()) throw InputError(command + ": an empty argument (expected a name or path)");
       positional_.push_back(a);
       continue;
     }
-    if (a == "--set") {
+    if (a == "--help" || a == "-h") {
+      help_ = true;
+    } else if (a == "--set" && (spec.takes_set() || !spec.set_refusal.empty())) {
       if (i + 1 >= argc) throw InputError("--set: expects KEY.PATH=VALUE");
       sets_.emplace_back(argv[++i]);
-    } else if (with_value.count(a)) {
+    } else if (with_value(a)) {
       if (i + 1 >= argc) throw InputError(a + ": expects a value");
       values_[a] = argv[++i];
       if (values_[a].empty()) throw InputError(a + ": empty value (expected a value)");
-    } else if (switches.count(a)) {
+    } else if (is_switch(a)) {
       values_[a] = "1";
     } else {
       throw InputError(cut_value(a) + ": unknown option");
     }
   }
+  // A command without --set names why (a sweep file holds its own fixed values).
+  if (!sets_.empty() && !spec.takes_set()) throw InputError(spec.set_refusal);
+}
+
+const CommandSpec* command_spec_of(int argc, char** argv, int* first) {
+  if (argc < 2) return nullptr;
+  const std::string command = argv[1];
+  if (argc >= 3) {
+    if (const CommandSpec* sub = find_command_spec(command + " " + argv[2])) {
+      *first = 3;
+      return sub;
+    }
+  }
+  *first = 2;
+  return find_command_spec(command);
 }
 
 std::string Args::get(const std::string& option, const std::string& fallback) const {

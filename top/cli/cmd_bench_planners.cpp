@@ -27,8 +27,7 @@ namespace scalempa {
 
 int cmd_bench_planners(int argc, char** argv) {
   using namespace bench_planners;  // the settings, runs and report it ties together
-  const Args args(argc, argv, 2,
-                  {"--tasks", "--seed", "--planners", "--settings", "--out", "--json"}, {});
+  const Args args(argc, argv, 2, command_spec("bench-planners"));
   if (!args.positional().empty()) throw InputError("bench-planners: takes no positional arguments");
   const long long tasks = args.integer("--tasks", 10);
   if (tasks < 1 || tasks > 1000000)

@@ -64,7 +64,7 @@ std::string binding_mark(const Resource& r, const Json& bounds) {
 }  // namespace
 
 int cmd_bench_resources(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--tasks", "-j", "--out", "--json"}, {"--no-certify"});
+  const Args args(argc, argv, 2, command_spec("bench-resources"));
   if (args.positional().size() != 1) throw InputError("bench-resources: expected one CONFIG");
   const std::string config = args.positional()[0];
   const long long tasks = args.integer("--tasks", 20);

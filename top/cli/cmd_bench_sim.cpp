@@ -126,8 +126,7 @@ Json power_verdict(const std::string& robot, const std::vector<int>& factors,
 }  // namespace
 
 int cmd_bench_sim(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--tasks", "-j", "--parallelism", "--out", "--json"},
-                  {"--no-certify"});
+  const Args args(argc, argv, 2, command_spec("bench-sim"));
   if (!args.positional().empty()) throw InputError("bench-sim: takes no positional arguments");
   const long long tasks = args.integer("--tasks", 20);
   const long long jobs = args.integer("-j", 1);

@@ -15,7 +15,7 @@
 namespace scalempa {
 
 int cmd_check_config(int argc, char** argv) {
-  const Args args(argc, argv, 2, {}, {"--keys"});
+  const Args args(argc, argv, 2, command_spec("check-config"));
   if (args.positional().size() != 1) throw InputError("check-config: expects one config file");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);

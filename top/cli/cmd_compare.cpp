@@ -32,7 +32,7 @@ nlohmann::ordered_json read_report(const std::string& path) {
 }  // namespace
 
 int cmd_compare(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--json"}, {});
+  const Args args(argc, argv, 2, command_spec("compare"));
   if (args.positional().size() != 2) throw InputError("compare: expects two report files, A and B");
   const std::string a_name = args.positional()[0], b_name = args.positional()[1];
   OutputFiles outputs;

@@ -92,11 +92,8 @@ bool matplotlib_present() {
 }  // namespace
 
 int cmd_evaluate(int argc, char** argv) {
-  const Args args(argc, argv, 2,
-                  {"--tasks-per-setting", "-j", "--out", "--parts", "--robots", "--ompl-db"},
-                  {"--no-plots"});
-  if (!args.positional().empty() || !args.sets().empty())
-    throw InputError("evaluate: takes options only (see the usage)");
+  const Args args(argc, argv, 2, command_spec("evaluate"));
+  if (!args.positional().empty()) throw InputError("evaluate: takes options only (see the usage)");
   const long long k = args.integer("--tasks-per-setting", 50);
   if (k < 1 || k > 10000) throw InputError("--tasks-per-setting: must be 1 to 10000");
   const long long jobs = args.integer("-j", 1);

@@ -40,11 +40,7 @@
 namespace scalempa {
 
 int cmd_gen_tasks(int argc, char** argv) {
-  const Args args(
-      argc, argv, 2,
-      {"--robot", "--workspace", "--obstacles", "--tasks", "--seed", "--out", "--max-tries",
-       "--certify-iterations", "--certify-time", "--max-draws", "--certify-planner", "--config"},
-      {"--axis-aligned", "--certify"});
+  const Args args(argc, argv, 2, command_spec("gen-tasks"));
   if (!args.positional().empty())
     throw InputError("gen-tasks: unexpected argument " + args.positional()[0]);
   const RobotSpec spec = load_robot_spec(args.required("--robot"), data_config_dir());

@@ -15,7 +15,7 @@
 namespace scalempa {
 
 int cmd_netlist(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--dot"}, {});
+  const Args args(argc, argv, 2, command_spec("netlist"));
   if (args.positional().size() != 1) throw InputError("netlist: expects one config file");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);

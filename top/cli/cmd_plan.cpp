@@ -16,13 +16,13 @@
 namespace scalempa {
 
 int cmd_plan(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--tasks", "--planner", "--report", "--csv", "--ompl-db"},
-                  {"--nn-check", "--no-wall-time"});
+  const Args args(argc, argv, 2, command_spec("plan"));
   if (args.positional().size() != 1) throw InputError("plan: expects one config file");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);
   const RunConfig config = load_checked_config(args.positional()[0], overrides);
-  const std::string planner_name = args.get("--planner", "grid");
+  const OptionSpec& planner_option = *command_spec("plan").find("--planner");
+  const std::string planner_name = args.get("--planner", planner_option.fallback);
   const std::string report_path = args.required("--report");
   const Workload workload = load_checked_workload(config, args.get("--tasks"));
   auto planner = make_planner(planner_name, config.planner, workload.robot);
@@ -57,6 +57,14 @@ int cmd_plan(int argc, char** argv) {
     write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report),
                   outputs.shown_as(ompl_db));
   outputs.commit();
+  // The default said, so a planner left out is a choice the user sees: on stderr (the report
+  // and stdout stay those of `--planner grid`), once all went well (an error stays one line).
+  if (!args.has("--planner")) {
+    std::string names;
+    for (const std::string& n : planner_names()) names += (names.empty() ? "" : "|") + n;
+    std::cerr << "scalempa: plan: planner: " << planner_name << " (default; pick with --planner "
+              << names << ")\n";
+  }
   std::cout << plan_summary_text(report) << "  report: " << report_path << "\n";
   if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";
   return 0;

@@ -1,6 +1,7 @@
 // scalempa run CONFIG [--tasks FILE] --report FILE [--vcd FILE] [--trace FILE]
 //                     [--trace-window TASK:FIRST-LAST] [--ompl-db FILE] [--no-wall-time]
 //                     [--set key.path=value ...]
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -44,12 +45,55 @@ TraceWindow parse_window(const std::string& text) {
   return w;
 }
 
+// The window's task must be one of the workload's (its id, as the trace's `task`): checked
+// before the run, so a slip costs no simulation.
+void check_window_task(const std::string& text, const TraceWindow& w, const TaskSet& set) {
+  if (w.task < 0) return;
+  std::vector<int> ids;
+  for (const Task& t : set.tasks) ids.push_back(t.id);
+  if (std::find(ids.begin(), ids.end(), w.task) != ids.end()) return;
+  std::sort(ids.begin(), ids.end());
+  const std::size_t n = ids.size();
+  std::string valid;
+  if (n > 0 && ids.back() - ids.front() + 1 == static_cast<int>(n)) {
+    valid = std::to_string(ids.front()) + " to " + std::to_string(ids.back());
+  } else {
+    for (std::size_t i = 0; i < n && i < 8; ++i) valid += (i ? ", " : "") + std::to_string(ids[i]);
+    if (n > 8) valid += ", ... " + std::to_string(ids.back());
+  }
+  throw InputError("--trace-window " + cut_value(text) + ": no task " + std::to_string(w.task) +
+                   " (the " + std::to_string(n) + " task" + (n == 1 ? " has id " : "s have ids ") +
+                   valid + ")");
+}
+
+// After the run: a batch range that starts past the task's last batch held nothing, an error
+// (nothing is written); one that only ends past it is cut to the last batch: the note returned.
+std::string check_window_batches(const std::string& text, const TraceWindow& w,
+                                 const SimRunResult& sim, const TraceRecorder& trace) {
+  if (w.task < 0 || text.find(':') == std::string::npos) return "";  // no batch range given
+  for (const SimTaskResult& t : sim.tasks) {
+    if (t.plan.task_id != w.task) continue;
+    const std::int64_t batches = t.plan.stats.batches;
+    const std::string range =
+        batches > 0 ? "batches 0 to " + std::to_string(batches - 1) : "no batch";
+    if (w.first_batch > 0 && w.first_batch >= batches && trace.events() == 0) {
+      throw InputError("--trace-window " + cut_value(text) + ": task " + std::to_string(w.task) +
+                       " ran " + range + ", so the window holds nothing (FIRST must be at most " +
+                       std::to_string(std::max<std::int64_t>(batches - 1, 0)) + ")");
+    }
+    if (w.last_batch >= batches && batches > 0) {
+      return "scalempa: run: --trace-window " + cut_value(text) + ": task " +
+             std::to_string(w.task) + " ran " + range + "; the trace holds batches " +
+             std::to_string(w.first_batch) + " to " + std::to_string(batches - 1) + "\n";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
-  const Args args(argc, argv, 2,
-                  {"--tasks", "--report", "--vcd", "--trace", "--trace-window", "--ompl-db"},
-                  {"--no-wall-time"});
+  const Args args(argc, argv, 2, command_spec("run"));
   if (args.positional().size() != 1) throw InputError("run: expects one config file");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);
@@ -57,6 +101,9 @@ int cmd_run(int argc, char** argv) {
   const std::string report_path = args.required("--report");
   const TraceWindow window = parse_window(args.get("--trace-window"));
   const Workload workload = load_checked_workload(config, args.get("--tasks"));
+  if (args.has("--trace-window") && !args.has("--trace"))
+    throw InputError("--trace-window: only with --trace (it picks what the trace keeps)");
+  check_window_task(args.get("--trace-window"), window, workload.tasks);
 
   // Every output is reserved before the simulation, so a bad path fails now, not after it.
   // No output may be an input, or another output, as a file (not merely as a spelling).
@@ -83,6 +130,9 @@ int cmd_run(int argc, char** argv) {
     throw InputError(args.positional()[0] +
                      ": the simulated design deadlocked: " + sim.deadlock_report);
   }
+  const std::string window_note =
+      args.has("--trace") ? check_window_batches(args.get("--trace-window"), window, sim, trace)
+                          : "";
   ReportOptions report_options;
   report_options.include_wall_time = !args.has("--no-wall-time");
   const auto report = run_report(config, workload, sim, report_options);
@@ -99,6 +149,7 @@ int cmd_run(int argc, char** argv) {
     write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report),
                   outputs.shown_as(ompl_db));
   outputs.commit();
+  std::cerr << window_note;  // once all went well: an error stays one line
   std::cout << run_summary_text(report) << "  report: " << report_path << "\n";
   if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";
   return 0;

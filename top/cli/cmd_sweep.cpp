@@ -72,9 +72,8 @@ void write_db(OutputFiles& outputs, const std::string& temporary, const std::str
 }
 
 int cmd_collect(int argc, char** argv) {
-  const Args args(argc, argv, 3, {"--ompl-db", "--baseline"}, {});
-  if (args.positional().size() != 1 || !args.sets().empty())
-    throw InputError("sweep collect: expects one sweep folder");
+  const Args args(argc, argv, 3, command_spec("sweep collect"));
+  if (args.positional().size() != 1) throw InputError("sweep collect: expects one sweep folder");
   const std::string dir = args.positional()[0];
   OutputFiles outputs;
   name_sweep_files(outputs, dir);
@@ -99,8 +98,8 @@ int cmd_collect(int argc, char** argv) {
 }
 
 int cmd_point(int argc, char** argv) {
-  const Args args(argc, argv, 3, {}, {});
-  if (args.positional().size() != 1 || !args.sets().empty())
+  const Args args(argc, argv, 3, command_spec("sweep point"));
+  if (args.positional().size() != 1)
     throw InputError("sweep point: expects one point folder (DIR/points/KEY)");
   const std::string dir = args.positional()[0];
   const int status = run_point(dir);
@@ -116,11 +115,8 @@ int cmd_point(int argc, char** argv) {
 int cmd_sweep(int argc, char** argv) {
   if (argc >= 3 && std::string(argv[2]) == "collect") return cmd_collect(argc, argv);
   if (argc >= 3 && std::string(argv[2]) == "point") return cmd_point(argc, argv);
-  const Args args(argc, argv, 2, {"-j", "--out", "--emit", "--ompl-db", "--max-array-size"},
-                  {"--resume"});
+  const Args args(argc, argv, 2, command_spec("sweep"));
   if (args.positional().size() != 1) throw InputError("sweep: expects one sweep file");
-  if (!args.sets().empty())
-    throw InputError("sweep: --set: give fixed values under set: in the sweep file");
   const long long jobs = args.integer("-j", 1);
   if (jobs < 1 || jobs > 256) throw InputError("-j " + args.get("-j") + ": must be 1 to 256");
   const std::string out = args.get("--out", "sweep-out");
