@@ -218,6 +218,17 @@ std::string command_help(const CommandSpec& spec) {
   std::size_t width = 0;
   for (const auto& [left, right] : rows) width = std::max(width, left.size() + 2);
   for (const auto& [left, right] : rows) out << "  " << padded(left, width) << right << "\n";
+  // A command's subcommands ("sweep collect"), each with its own help.
+  std::vector<const CommandSpec*> subs;
+  std::size_t sub_width = 0;
+  for (const CommandSpec& sub : command_specs()) {
+    if (sub.name.rfind(spec.name + " ", 0) != 0) continue;
+    subs.push_back(&sub);
+    sub_width = std::max(sub_width, synopsis(sub).size() + 2);
+  }
+  if (!subs.empty()) out << "\nsubcommands (each with --help):\n";
+  for (const CommandSpec* sub : subs)
+    out << "  " << padded(synopsis(*sub), sub_width) << sub->summary << "\n";
   return out.str();
 }
 
