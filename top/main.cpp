@@ -55,6 +55,12 @@ int main(int argc, char** argv) {
   }
   if (is_help(argv[1])) {
     // `scalempa help CMD`: that command's help.
+    if (argc >= 3 && commands().find(argv[2]) == commands().end()) {
+      std::cerr << "scalempa: error: help: unknown command "
+                << scalempa::one_line(scalempa::quote_value(argv[2]))
+                << " (`scalempa help` lists the commands)\n";
+      return 2;
+    }
     int first_unused = 0;
     const scalempa::CommandSpec* spec =
         argc >= 3 ? scalempa::command_spec_of(argc - 1, argv + 1, &first_unused) : nullptr;

@@ -85,6 +85,15 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
+TEST(CliHelp, HelpOnAnUnknownCommandIsAnError) {
+  const ProcResult r = scalempa({"help", "simulate"});
+  EXPECT_EQ(r.exit_code, 2) << r.describe();
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err,
+            "scalempa: error: help: unknown command 'simulate' (`scalempa help` lists the "
+            "commands)\n");
+}
+
 TEST(CliHelp, GlobalHelpListsEveryCommandAndPlanner) {
   const ProcResult help = scalempa({"--help"});
   ASSERT_EQ(help.exit_code, 0) << help.describe();
