@@ -1,89 +1,152 @@
 #include "models/planning/plan_stats.h"
 
-#include <algorithm>
-
 namespace scalempa {
+namespace {
+
+using D = StatDecl<PlanStats>;
+using S = PlanStats;
+
+double ratio(std::int64_t a, std::int64_t b) {
+  return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0;
+}
+
+// The statistics reported only when the part that counts them ran.
+bool box_tests_ran(const S& s) {
+  return s.obstacle_box_tests > 0;
+}
+bool obstacle_tree_ran(const S& s) {
+  return s.obstacle_records.count() > 0;
+}
+bool mbr_index_ran(const S& s) {
+  return s.index_records.count() > 0;
+}
+bool reexecution_ran(const S& s) {
+  return s.stale_checks > 0 || s.replayed_batches > 0;
+}
+bool nn_check_ran(const S& s) {
+  return s.nn_checked > 0;
+}
+
+}  // namespace
+
+// In the order of the report's `stats` object. A new statistic: its member in plan_stats.h and
+// one row here.
+const StatTable<PlanStats>& PlanStats::table() {
+  static const StatTable<PlanStats> t({
+      D(
+          "grid_hit_rate", "ratio", StatMerge::kDerived,
+          +[](const S& s) { return ratio(s.nn_hits, s.nn_queries); },
+          "nearest queries whose (clamped) cell held nodes, of all nearest queries"),
+      D("nn_hits", "queries", StatMerge::kSum, &S::nn_hits,
+        "nearest queries whose (clamped) cell held nodes")
+          .shown(StatShown::kCsvOnly),
+      D("visited_cells", "cells", StatMerge::kDistribution, &S::visited_cells,
+        "cells looked up per nearest query"),
+      D("probe_depth", "entries", StatMerge::kDistribution, &S::probe_depth,
+        "node Grid Memory entries read per hash access"),
+      D("obstacle_probe_depth", "entries", StatMerge::kDistribution, &S::obstacle_probe_depth,
+        "obstacle Grid Memory entries read per hash access"),
+      D("load_factor", "ratio", StatMerge::kMax, &S::load_factor,
+        "node Grid Memory occupied / entries at the end of a task"),
+      D("obstacle_load_factor", "ratio", StatMerge::kMax, &S::obstacle_load_factor,
+        "obstacle Grid Memory occupied / entries"),
+      D("memory_kb_hashed", "KB", StatMerge::kMax, &S::memory_kb_hashed,
+        "node and obstacle hash grids as configured")
+          .in_group("memory_kb", "hashed"),
+      D("memory_kb_dense", "KB", StatMerge::kMax, &S::memory_kb_dense,
+        "the same grids stored densely over the whole space")
+          .in_group("memory_kb", "dense"),
+      D("sat_candidates_per_obb", "obstacles", StatMerge::kDistribution, &S::sat_candidates_per_obb,
+        "SAT candidates per robot OBB per check point"),
+      D(
+          "rewire_rate", "ratio", StatMerge::kDerived,
+          +[](const S& s) { return ratio(s.rewires, s.iterations); }, "rewires per iteration"),
+      D("rewires", "rewires", StatMerge::kSum, &S::rewires, "rewires committed")
+          .shown(StatShown::kCsvOnly),
+      D("rewire_conflicts", "rewires", StatMerge::kSum, &S::rewire_conflicts,
+        "speculative rewires discarded by the commit protocol"),
+      D("iterations", "iterations", StatMerge::kSum, &S::iterations, "samples drawn"),
+      D("batches", "batches", StatMerge::kSum, &S::batches, "batches (sequential: iterations)"),
+      D("filtered_samples", "samples", StatMerge::kSum, &S::filtered_samples,
+        "samples rejected by the sample filter"),
+      D("deduplicated", "samples", StatMerge::kSum, &S::deduplicated,
+        "x_new dropped: same cell as an earlier one in the batch"),
+      D("folds", "folds", StatMerge::kSum, &S::folds, "coarse grid levels folded into finer ones"),
+      D("nn_queries", "queries", StatMerge::kSum, &S::nn_queries, "nearest-neighbour queries"),
+      D("distance_evals", "evaluations", StatMerge::kSum, &S::distance_evals, "distances computed"),
+      D("linked_hops", "hops", StatMerge::kSum, &S::linked_hops, "Linked Memory entries followed"),
+      D("motions_checked", "motions", StatMerge::kSum, &S::motions_checked,
+        "motions collision-checked (as the software planner checks them)"),
+      D("speculative_motions", "motions", StatMerge::kSum, &S::speculative_motions,
+        "parent checks issued ahead of the parent found, in parallel"),
+      D("check_points", "points", StatMerge::kSum, &S::check_points,
+        "robot poses checked along motions"),
+      D("sat_tests", "tests", StatMerge::kSum, &S::sat_tests, "OBB-OBB SAT tests"),
+      D("obstacle_box_tests", "tests", StatMerge::kSum, &S::obstacle_box_tests,
+        "box tests before SAT (MBR-tree entries or obstacles' AABBs)")
+          .when(box_tests_ran),
+      D("obstacle_records", "records", StatMerge::kDistribution, &S::obstacle_records,
+        "obstacle MBR-tree nodes read per robot OBB")
+          .when(obstacle_tree_ran),
+      D("bound_evals", "evaluations", StatMerge::kSum, &S::bound_evals,
+        "MBR-tree index: query to box distances evaluated")
+          .when(mbr_index_ran),
+      D("index_records", "records", StatMerge::kDistribution, &S::index_records,
+        "MBR-tree index: records read per query")
+          .when(mbr_index_ran),
+      D("stale_checks", "checks", StatMerge::kSum, &S::stale_checks,
+        "correctness-ensured speculation: (node, sample) pairs compared for stale fronts")
+          .in_group("reexecution", "stale_checks")
+          .when(reexecution_ran),
+      D("replayed_batches", "batches", StatMerge::kSum, &S::replayed_batches,
+        "batches whose fronts ran again")
+          .in_group("reexecution", "replayed_batches")
+          .when(reexecution_ran),
+      D("replayed_samples", "samples", StatMerge::kSum, &S::replayed_samples,
+        "samples whose fronts ran again")
+          .in_group("reexecution", "replayed_samples")
+          .when(reexecution_ran),
+      D(
+          "replay_rate", "ratio", StatMerge::kDerived,
+          +[](const S& s) { return ratio(s.replayed_batches, s.batches); },
+          "replayed batches of all batches")
+          .in_group("reexecution", "replay_rate")
+          .when(reexecution_ran),
+      D("nn_checked", "queries", StatMerge::kSum, &S::nn_checked,
+        "--nn-check: queries whose exact nearest neighbour was computed on the side")
+          .shown(StatShown::kCsvOnly),
+      D("nn_exact", "queries", StatMerge::kSum, &S::nn_exact,
+        "--nn-check: queries that found the exact nearest neighbour")
+          .shown(StatShown::kCsvOnly),
+      D(
+          "nn_exact_match_rate", "ratio", StatMerge::kDerived,
+          +[](const S& s) { return ratio(s.nn_exact, s.nn_checked); },
+          "--nn-check: queries that found the exact nearest neighbour, of those checked")
+          .when(nn_check_ran),
+      D("nn_distance_increase", "ratio", StatMerge::kDistribution, &S::nn_distance_increase,
+        "--nn-check: (d_found - d_exact) / d_exact per query (JSON: the mean)")
+          .as(StatForm::kMean)
+          .when(nn_check_ran),
+  });
+  return t;
+}
+
+const std::vector<std::string>& PlanStats::text_lines() {
+  static const std::vector<std::string> lines = {
+      "  work: {sat_tests} SAT tests, {distance_evals} distance evaluations; grid hit rate "
+      "{grid_hit_rate}, rewire rate {rewire_rate}",
+      "  nearest neighbour: exact match {nn_exact_match_rate}, mean distance increase "
+      "{nn_distance_increase}",
+  };
+  return lines;
+}
 
 void PlanStats::merge(const PlanStats& o) {
-  nn_queries += o.nn_queries;
-  nn_hits += o.nn_hits;
-  visited_cells.merge(o.visited_cells);
-  probe_depth.merge(o.probe_depth);
-  obstacle_probe_depth.merge(o.obstacle_probe_depth);
-  linked_hops += o.linked_hops;
-  distance_evals += o.distance_evals;
-  bound_evals += o.bound_evals;
-  index_records.merge(o.index_records);
-  obstacle_box_tests += o.obstacle_box_tests;
-  obstacle_records.merge(o.obstacle_records);
-  motions_checked += o.motions_checked;
-  speculative_motions += o.speculative_motions;
-  check_points += o.check_points;
-  sat_tests += o.sat_tests;
-  sat_candidates_per_obb.merge(o.sat_candidates_per_obb);
-  iterations += o.iterations;
-  batches += o.batches;
-  filtered_samples += o.filtered_samples;
-  deduplicated += o.deduplicated;
-  rewires += o.rewires;
-  rewire_conflicts += o.rewire_conflicts;
-  folds += o.folds;
-  stale_checks += o.stale_checks;
-  replayed_batches += o.replayed_batches;
-  replayed_samples += o.replayed_samples;
-  load_factor = std::max(load_factor, o.load_factor);
-  obstacle_load_factor = std::max(obstacle_load_factor, o.obstacle_load_factor);
-  memory_kb_hashed = std::max(memory_kb_hashed, o.memory_kb_hashed);
-  memory_kb_dense = std::max(memory_kb_dense, o.memory_kb_dense);
-  nn_checked += o.nn_checked;
-  nn_exact += o.nn_exact;
-  nn_distance_increase.merge(o.nn_distance_increase);
+  table().merge(*this, o);
 }
 
 nlohmann::ordered_json PlanStats::to_json() const {
-  auto ratio = [](std::int64_t a, std::int64_t b) {
-    return b ? static_cast<double>(a) / static_cast<double>(b) : 0.0;
-  };
-  nlohmann::ordered_json j;
-  j["grid_hit_rate"] = ratio(nn_hits, nn_queries);
-  j["visited_cells"] = visited_cells.summary();
-  j["probe_depth"] = probe_depth.summary();
-  j["obstacle_probe_depth"] = obstacle_probe_depth.summary();
-  j["load_factor"] = load_factor;
-  j["obstacle_load_factor"] = obstacle_load_factor;
-  j["memory_kb"] = {{"hashed", memory_kb_hashed}, {"dense", memory_kb_dense}};
-  j["sat_candidates_per_obb"] = sat_candidates_per_obb.summary();
-  j["rewire_rate"] = ratio(rewires, iterations);
-  j["rewire_conflicts"] = rewire_conflicts;
-  j["iterations"] = iterations;
-  j["batches"] = batches;
-  j["filtered_samples"] = filtered_samples;
-  j["deduplicated"] = deduplicated;
-  j["folds"] = folds;
-  j["nn_queries"] = nn_queries;
-  j["distance_evals"] = distance_evals;
-  j["linked_hops"] = linked_hops;
-  j["motions_checked"] = motions_checked;
-  j["speculative_motions"] = speculative_motions;
-  j["check_points"] = check_points;
-  j["sat_tests"] = sat_tests;
-  if (obstacle_box_tests > 0) j["obstacle_box_tests"] = obstacle_box_tests;
-  if (obstacle_records.count() > 0) j["obstacle_records"] = obstacle_records.summary();
-  if (index_records.count() > 0) {
-    j["bound_evals"] = bound_evals;
-    j["index_records"] = index_records.summary();
-  }
-  if (stale_checks > 0 || replayed_batches > 0) {
-    j["reexecution"] = {{"stale_checks", stale_checks},
-                        {"replayed_batches", replayed_batches},
-                        {"replayed_samples", replayed_samples},
-                        {"replay_rate", ratio(replayed_batches, batches)}};
-  }
-  if (nn_checked > 0) {
-    j["nn_exact_match_rate"] = ratio(nn_exact, nn_checked);
-    j["nn_distance_increase"] = nn_distance_increase.mean();
-  }
-  return j;
+  return table().to_json(*this);
 }
 
 }  // namespace scalempa

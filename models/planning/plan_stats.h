@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/planning/distribution.h"
+#include "models/util/stat_table.h"
 
 namespace scalempa {
 
@@ -18,6 +19,8 @@ struct BatchWork {
   std::int64_t distance_evals = 0;
 };
 
+// Statistics are declared in plan_stats.cpp (PlanStats::table()): a new one is a member here
+// plus one row there.
 struct PlanStats {
   // Neighbour search.
   std::int64_t nn_queries = 0;
@@ -70,6 +73,11 @@ struct PlanStats {
 
   std::vector<BatchWork> per_batch;  // filled only when requested
 
+  // Every statistic above declared once (name, unit, merge rule, description): merge, to_json,
+  // the CSV (plan --csv-dir) and the text lines come from it. per_batch is not in it.
+  static const StatTable<PlanStats>& table();
+  // The text summary's lines about these statistics ({name}: see StatTable::write_text).
+  static const std::vector<std::string>& text_lines();
   void merge(const PlanStats& o);
   nlohmann::ordered_json to_json() const;
 };
