@@ -13,20 +13,9 @@
 #include "models/util/rng.h"
 #include "plumbing/clock.h"
 #include "plumbing/fifo_ports.h"
+#include "plumbing/timed_stats.h"
 
 namespace scalempa {
-
-struct FifoStats {
-  std::string name;
-  int depth = 0;
-  int max_occupancy = 0;
-  double mean_occupancy = 0;
-  std::int64_t writes = 0;
-  std::int64_t reads = 0;
-  std::int64_t full_stall_cycles = 0;
-  std::int64_t empty_stall_cycles = 0;
-  std::int64_t backpressure_cycles = 0;
-};
 
 // What the deadlock report and the statistics need from any FIFO, whatever it carries.
 class FifoProbe {

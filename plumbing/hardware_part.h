@@ -10,19 +10,11 @@
 #include "models/power/action_counter.h"
 #include "models/power/power_model.h"
 #include "plumbing/task_context.h"
+#include "plumbing/timed_stats.h"
 
 namespace scalempa {
 
 class MemoryLink;
-
-// Accesses of one port group (named `banks` in the reports, as the paper's Grid and Linked
-// Memory are called banks there; not the `banks` key, which interleaves a group's words), or of
-// one read-only bank of a module (HardwarePart::rom_reads).
-struct BankStats {
-  std::string name;
-  std::int64_t reads = 0;
-  std::int64_t writes = 0;
-};
 
 class HardwarePart {
  public:

@@ -12,10 +12,9 @@ PortedMemory::PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig
                            const Clock& clock, std::vector<std::string> banks)
     : sc_core::sc_module(name), socket("socket"), config_(config), clock_(clock) {
   for (auto& b : banks) {
-    banks_.push_back({std::move(b), 0, 0});
+    banks_.push_back({std::move(b), 0, 0, 0});
     calendars_.emplace_back(config.ports, bank_count());
   }
-  queue_cycles_.assign(banks_.size(), 0);
   socket.register_b_transport(this, &PortedMemory::b_transport);
 }
 
@@ -45,7 +44,7 @@ std::int64_t PortedMemory::accesses() const {
 
 std::int64_t PortedMemory::queue_cycles() const {
   std::int64_t n = 0;
-  for (std::int64_t q : queue_cycles_) n += q;
+  for (const auto& b : banks_) n += b.queue_cycles;
   return n;
 }
 
@@ -53,7 +52,7 @@ std::int64_t PortedMemory::book(int group, std::int64_t from, std::int64_t earli
                                 std::int64_t address, bool write) {
   const auto g = static_cast<std::size_t>(group);
   const std::int64_t start = calendars_[g].book(from, address);
-  queue_cycles_[g] += std::max<std::int64_t>(0, start - earliest);
+  banks_[g].queue_cycles += std::max<std::int64_t>(0, start - earliest);
   if (write) {
     ++banks_[g].writes;
   } else {

@@ -71,7 +71,7 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   int latency() const { return config_.latency; }
   // Word banks per port group (1: unbanked; the `banks` key's 0 means the same).
   int bank_count() const { return config_.banks > 1 ? config_.banks : 1; }
-  // Reads and writes per port group, in the order the memory named its groups.
+  // Reads, writes and queue cycles per port group, in the order the memory named its groups.
   const std::vector<BankStats>& banks() const { return banks_; }
   std::int64_t accesses() const;
   // Cycles accesses waited beyond their earliest possible issue: an independent burst's k-th
@@ -79,7 +79,7 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   // next access when the previous one's data is back; anything later is contention.
   std::int64_t queue_cycles() const;
   std::int64_t queue_cycles(int group) const {
-    return queue_cycles_[static_cast<std::size_t>(group)];
+    return banks_[static_cast<std::size_t>(group)].queue_cycles;
   }
   std::int64_t busy_port_cycles() const { return accesses(); }  // one issue cycle per access
 
@@ -103,9 +103,8 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
 
   MemoryPortsConfig config_;
   const Clock& clock_;
-  std::vector<BankStats> banks_;
+  std::vector<BankStats> banks_;         // with each group's queue cycles
   std::vector<SlotCalendar> calendars_;  // per port group
-  std::vector<std::int64_t> queue_cycles_;
   std::vector<int> started_;  // book_chains' chains begun per group, kept to avoid reallocating
 };
 

@@ -109,14 +109,9 @@ std::string plan_summary_text(const Json& report) {
       o << ", " << s["wall_us_per_iteration"].get<double>() << " us wall time per iteration";
     o << "\n";
   }
-  o << "  work: " << st["sat_tests"].get<long long>() << " SAT tests, "
-    << st["distance_evals"].get<long long>() << " distance evaluations; grid hit rate "
-    << st["grid_hit_rate"].get<double>() << ", rewire rate " << st["rewire_rate"].get<double>()
-    << "\n";
-  if (st.contains("nn_exact_match_rate")) {
-    o << "  nearest neighbour: exact match " << st["nn_exact_match_rate"].get<double>()
-      << ", mean distance increase " << st["nn_distance_increase"].get<double>() << "\n";
-  }
+  // The statistics' lines, each printed when the statistics it names ran.
+  for (const std::string& line : PlanStats::text_lines())
+    PlanStats::table().write_text(o, line, st);
   return o.str();
 }
 

@@ -101,17 +101,7 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
 
   const double total = static_cast<double>(std::max<std::int64_t>(1, sim.total_cycles));
   Json fifos = Json::array();
-  for (const FifoStats& f : sim.fifos) {
-    fifos.push_back({{"name", f.name},
-                     {"depth", f.depth},
-                     {"mean_occupancy", f.mean_occupancy},
-                     {"max_occupancy", f.max_occupancy},
-                     {"writes", f.writes},
-                     {"reads", f.reads},
-                     {"full_stall_cycles", f.full_stall_cycles},
-                     {"empty_stall_cycles", f.empty_stall_cycles},
-                     {"backpressure_cycles", f.backpressure_cycles}});
-  }
+  for (const FifoStats& f : sim.fifos) fifos.push_back(FifoStats::table().to_json(f));
   report["fifos"] = fifos;
 
   // Bounds: a unit class cannot finish its work faster than its busy cycles spread over all its
@@ -119,10 +109,7 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
   std::map<std::string, std::pair<std::int64_t, int>> by_kind;
   Json units = Json::array();
   for (const UnitStats& u : sim.units) {
-    units.push_back({{"name", u.name},
-                     {"kind", u.kind},
-                     {"busy_cycles", u.busy_cycles},
-                     {"utilisation", u.busy_cycles / total}});
+    units.push_back(UnitStats::table().to_json(u));
     by_kind[u.kind].first += u.busy_cycles;
     by_kind[u.kind].second += 1;
   }
@@ -143,19 +130,10 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
   for (const MemoryStats& m : sim.memories) {
     // Each port group (a hash memory's Grid and Linked Memory) has its own ports: the memory
     // cannot be faster than its busiest group's accesses spread over them.
-    Json banks = Json::object();
     std::int64_t busiest = 0;
-    for (const BankStats& b : m.banks) {
-      banks[b.name] = {{"reads", b.reads}, {"writes", b.writes}};
-      busiest = std::max(busiest, b.reads + b.writes);
-    }
+    for (const BankStats& b : m.banks) busiest = std::max(busiest, b.reads + b.writes);
     const double b = static_cast<double>(busiest) / m.ports;
-    memories.push_back({{"name", m.name},
-                        {"ports", m.ports},
-                        {"latency", m.latency},
-                        {"banks", banks},
-                        {"port_queue_cycles", m.queue_cycles},
-                        {"utilisation", b / total}});
+    memories.push_back(MemoryStats::table().to_json(m));
     memory[m.name] = b;
     if (b > memory_bound) memory_bound = b;
     if (b > bound) {
@@ -196,8 +174,11 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
     report["host"] = {
         {"wall_seconds", sim.wall_seconds},
         {"iterations_per_second",
-         sim.wall_seconds > 0 ? report["stats"]["iterations"].get<double>() / sim.wall_seconds
-                              : 0.0}};
+         sim.wall_seconds > 0
+             ? report["stats"][PlanStats::table().of(&PlanStats::iterations).json_key()]
+                       .get<double>() /
+                   sim.wall_seconds
+             : 0.0}};
   }
   return report;
 }

@@ -209,7 +209,7 @@ SimRunResult Accelerator::collect() const {
   r.design = design_;
   for (const FifoProbe* f : ctx_.fifos()) r.fifos.push_back(f->stats());
   for (const UnitActivity* u : ctx_.units())
-    r.units.push_back({u->name(), u->kind(), u->busy_cycles()});
+    r.units.push_back({u->name(), u->kind(), u->busy_cycles(), 1, r.total_cycles});
   r.actions = nlohmann::ordered_json::object();
   for (const auto& [name, p] : all_parts()) {
     const std::string module = p->inventory().name;
@@ -220,7 +220,8 @@ SimRunResult Accelerator::collect() const {
     if (!roms.empty()) r.rom_banks.push_back({module, 0, 0, roms, 0});
   }
   for (const PortedMemory* m : built_memories_)
-    r.memories.push_back({m->name(), m->ports(), m->latency(), m->banks(), m->queue_cycles()});
+    r.memories.push_back(
+        {m->name(), m->ports(), m->latency(), m->banks(), m->queue_cycles(), r.total_cycles});
   return r;
 }
 

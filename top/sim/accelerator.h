@@ -28,19 +28,6 @@ struct SimTaskResult {
   RunActivity activity;
 };
 
-struct UnitStats {
-  std::string name, kind;
-  std::int64_t busy_cycles = 0;
-};
-
-struct MemoryStats {
-  std::string name;
-  int ports = 0;
-  int latency = 0;
-  std::vector<BankStats> banks;
-  std::int64_t queue_cycles = 0;
-};
-
 // One part of the built design, for `scalempa netlist` and the reports.
 struct PartInfo {
   std::string name;     // its SystemC name
