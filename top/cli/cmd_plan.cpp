@@ -1,5 +1,6 @@
 // scalempa plan CONFIG [--tasks FILE] --planner NAME --report FILE [--nn-check] [--csv FILE]
-//                      [--ompl-db FILE] [--no-wall-time] [--set key.path=value ...]
+//                      [--csv-dir DIR] [--ompl-db FILE] [--no-wall-time] [--set key.path=value ...]
+// --csv: the per-batch work (Fig. 12); --csv-dir: DIR/plan_stats.csv (top/report/stats_csv.h).
 #include <iostream>
 
 #include "models/planning/planner.h"
@@ -12,11 +13,13 @@
 #include "top/cli/progress.h"
 #include "top/report/ompl_db.h"
 #include "top/report/plan_report.h"
+#include "top/report/stats_csv.h"
 
 namespace scalempa {
 
 int cmd_plan(int argc, char** argv) {
-  const Args args(argc, argv, 2, {"--tasks", "--planner", "--report", "--csv", "--ompl-db"},
+  const Args args(argc, argv, 2,
+                  {"--tasks", "--planner", "--report", "--csv", "--csv-dir", "--ompl-db"},
                   {"--nn-check", "--no-wall-time"});
   if (args.positional().size() != 1) throw InputError("plan: expects one config file");
   Overrides overrides;
@@ -31,6 +34,9 @@ int cmd_plan(int argc, char** argv) {
   name_config_inputs(outputs, config, args.get("--tasks"));
   outputs.reserve("--report", report_path);
   if (args.has("--csv")) outputs.reserve("--csv", args.get("--csv"));
+  const std::vector<std::string> csvs =
+      args.has("--csv-dir") ? reserve_stats_csvs(outputs, "--csv-dir", args.get("--csv-dir"), false)
+                            : std::vector<std::string>{};
   const std::string ompl_db = args.get("--ompl-db");
   const std::string ompl_db_temporary =
       args.has("--ompl-db") ? outputs.reserve("--ompl-db", ompl_db) : "";
@@ -52,6 +58,7 @@ int cmd_plan(int argc, char** argv) {
   report_options.include_wall_time = !args.has("--no-wall-time");
   const auto report = plan_report("plan", planner_name, config, workload, results, report_options);
   if (args.has("--csv")) outputs.write(args.get("--csv"), batch_csv(results));
+  if (!csvs.empty()) outputs.write(csvs[0], plan_stats_csv(results));
   outputs.write(report_path, json_text(report, 1));
   if (args.has("--ompl-db"))
     write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report),
@@ -59,6 +66,7 @@ int cmd_plan(int argc, char** argv) {
   outputs.commit();
   std::cout << plan_summary_text(report) << "  report: " << report_path << "\n";
   if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";
+  if (!csvs.empty()) std::cout << "  statistics: " << csvs[0] << "\n";
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // scalempa run CONFIG [--tasks FILE] --report FILE [--vcd FILE] [--trace FILE]
-//                     [--trace-window TASK:FIRST-LAST] [--ompl-db FILE] [--no-wall-time]
-//                     [--set key.path=value ...]
+//                     [--trace-window TASK:FIRST-LAST] [--ompl-db FILE] [--csv-dir DIR]
+//                     [--no-wall-time] [--set key.path=value ...]
+// --csv-dir: DIR/plan_stats.csv, fifos.csv, memories.csv, units.csv (top/report/stats_csv.h).
 #include <cstdlib>
 #include <iostream>
 #include <limits>
@@ -14,6 +15,7 @@
 #include "top/cli/progress.h"
 #include "top/report/ompl_db.h"
 #include "top/report/run_report.h"
+#include "top/report/stats_csv.h"
 #include "top/sim/accelerator.h"
 
 namespace scalempa {
@@ -47,9 +49,10 @@ TraceWindow parse_window(const std::string& text) {
 }  // namespace
 
 int cmd_run(int argc, char** argv) {
-  const Args args(argc, argv, 2,
-                  {"--tasks", "--report", "--vcd", "--trace", "--trace-window", "--ompl-db"},
-                  {"--no-wall-time"});
+  const Args args(
+      argc, argv, 2,
+      {"--tasks", "--report", "--vcd", "--trace", "--trace-window", "--ompl-db", "--csv-dir"},
+      {"--no-wall-time"});
   if (args.positional().size() != 1) throw InputError("run: expects one config file");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);
@@ -64,6 +67,9 @@ int cmd_run(int argc, char** argv) {
   name_config_inputs(outputs, config, args.get("--tasks"));
   outputs.reserve("--report", report_path);
   if (args.has("--trace")) outputs.reserve("--trace", args.get("--trace"));
+  const std::vector<std::string> csvs =
+      args.has("--csv-dir") ? reserve_stats_csvs(outputs, "--csv-dir", args.get("--csv-dir"), true)
+                            : std::vector<std::string>{};
   const std::string ompl_db = args.get("--ompl-db");
   const std::string ompl_db_temporary =
       args.has("--ompl-db") ? outputs.reserve("--ompl-db", ompl_db) : "";
@@ -95,12 +101,23 @@ int cmd_run(int argc, char** argv) {
     outputs.write(args.get("--trace"), json_text(trace_json));
   }
   outputs.write(report_path, json_text(report, 1));
+  if (!csvs.empty()) {
+    std::vector<PlanResult> plans;
+    for (const SimTaskResult& t : sim.tasks) plans.push_back(t.plan);
+    outputs.write(csvs[0], plan_stats_csv(plans));
+    outputs.write(csvs[1], fifos_csv(sim.fifos));
+    outputs.write(csvs[2], memories_csv(sim.memories));
+    outputs.write(csvs[3], units_csv(sim.units));
+  }
   if (args.has("--ompl-db"))
     write_ompl_db(ompl_db_temporary, {report}, current_experiment_info(report),
                   outputs.shown_as(ompl_db));
   outputs.commit();
   std::cout << run_summary_text(report) << "  report: " << report_path << "\n";
   if (args.has("--ompl-db")) std::cout << "  OMPL benchmark database: " << ompl_db << "\n";
+  if (!csvs.empty())
+    std::cout << "  statistics: " << args.get("--csv-dir")
+              << "/{plan_stats,fifos,memories,units}.csv\n";
   return 0;
 }
 
