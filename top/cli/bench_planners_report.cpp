@@ -54,9 +54,9 @@ int index_of(const std::vector<std::string>& planners, const std::string& name) 
   return it == planners.end() ? -1 : static_cast<int>(it - planners.begin());
 }
 
-// The grid planner's lookup quality, read from the merged PlanStats' JSON (the stats block of
-// scalempa plan's report) so the two reports define every number the same way; NaN where the
-// planner made no lookup of that kind.
+// The grid planner's lookup quality, from the merged PlanStats through their declarations (as
+// the stats block of scalempa plan's report), so the two reports define every number the same
+// way; NaN where the planner made no lookup of that kind.
 struct GridLookup {
   std::int64_t nn_queries = 0;
   double hit_rate = std::nan("");
@@ -72,24 +72,27 @@ struct GridLookup {
 
 GridLookup grid_lookup(const Totals& t) {
   GridLookup g;
-  const Json s = t.stats.to_json();
-  const auto mean_of = [&s](const char* key, const char* field) {
-    const Json& d = s.at(key);
-    return d.at("count").get<std::int64_t>() > 0 ? d.at(field).get<double>() : std::nan("");
+  const PlanStats& s = t.stats;
+  const StatTable<PlanStats>& table = PlanStats::table();
+  const auto when_sampled = [](const IntDistribution& d, double value) {
+    return d.count() > 0 ? value : std::nan("");
   };
-  g.nn_queries = s.at("nn_queries").get<std::int64_t>();
-  if (g.nn_queries > 0) g.hit_rate = s.at("grid_hit_rate").get<double>();
-  g.visited_cells_mean = mean_of("visited_cells", "mean");
-  g.sat_candidates_per_obb_mean = mean_of("sat_candidates_per_obb", "mean");
-  g.probe_depth_mean = mean_of("probe_depth", "mean");
-  g.probe_depth_p99 = mean_of("probe_depth", "p99");
-  g.obstacle_probe_depth_mean = mean_of("obstacle_probe_depth", "mean");
+  g.nn_queries = s.nn_queries;
+  if (g.nn_queries > 0) g.hit_rate = table.at("grid_hit_rate").number(s);
+  g.visited_cells_mean = when_sampled(s.visited_cells, s.visited_cells.mean());
+  g.sat_candidates_per_obb_mean =
+      when_sampled(s.sat_candidates_per_obb, s.sat_candidates_per_obb.mean());
+  g.probe_depth_mean = when_sampled(s.probe_depth, s.probe_depth.mean());
+  g.probe_depth_p99 =
+      when_sampled(s.probe_depth, static_cast<double>(s.probe_depth.quantile(0.99)));
+  g.obstacle_probe_depth_mean = when_sampled(s.obstacle_probe_depth, s.obstacle_probe_depth.mean());
   if (t.nn_check_ran) {
-    const Json c = t.nn_check_stats.to_json();  // with nn_checked > 0 it has the two keys
-    g.nn_checked = t.nn_check_stats.nn_checked;
-    if (c.contains("nn_exact_match_rate")) {
-      g.nn_exact_match_rate = c.at("nn_exact_match_rate").get<double>();
-      g.nn_distance_increase = c.at("nn_distance_increase").get<double>();
+    const PlanStats& c = t.nn_check_stats;
+    g.nn_checked = c.nn_checked;
+    const auto& rate = table.at("nn_exact_match_rate");
+    if (rate.ran(c)) {
+      g.nn_exact_match_rate = rate.number(c);
+      g.nn_distance_increase = table.at("nn_distance_increase").number(c);
     }
   }
   return g;

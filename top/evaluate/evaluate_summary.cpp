@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "models/geometry/sat.h"
+#include "models/planning/plan_stats.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
 #include "models/util/json_bounds.h"
@@ -21,6 +22,23 @@ Json at(const Json& j, std::initializer_list<const char*> path) {
   const Json* p = &j;
   for (const char* k : path) {
     if (!p->is_object() || !p->contains(k)) return nullptr;
+    p = &(*p)[k];
+  }
+  return p->is_number() || p->is_boolean() ? *p : Json(nullptr);
+}
+
+const StatTable<PlanStats>& plan_stats() {
+  return PlanStats::table();
+}
+
+// The planning statistic `d` in the report's `stats` (`field`: of a distribution's summary), as
+// its declaration places it, or null.
+Json stat_at(const Json& r, const StatDecl<PlanStats>& d, const char* field = nullptr) {
+  const Json* p = r.is_object() && r.contains("stats") ? &r["stats"] : nullptr;
+  std::vector<std::string> path = d.path();
+  if (field) path.push_back(field);
+  for (const std::string& k : path) {
+    if (!p || !p->is_object() || !p->contains(k)) return nullptr;
     p = &(*p)[k];
   }
   return p->is_number() || p->is_boolean() ? *p : Json(nullptr);
@@ -71,16 +89,17 @@ Json accelerator_row(const EvalRow& row, const Json& r) {
   o["area_mm2"] = at(r, {"area", "total_mm2"});
   o["power_mw"] = at(r, {"power", "total_mw"});
   o["schedule_efficiency"] = at(r, {"bounds", "schedule_efficiency"});
-  o["grid_hit_rate"] = at(r, {"stats", "grid_hit_rate"});
-  o["visited_cells_mean"] = at(r, {"stats", "visited_cells", "mean"});
-  o["probe_depth_p50"] = at(r, {"stats", "probe_depth", "p50"});
-  o["probe_depth_p90"] = at(r, {"stats", "probe_depth", "p90"});
-  o["probe_depth_p99"] = at(r, {"stats", "probe_depth", "p99"});
-  o["load_factor"] = at(r, {"stats", "load_factor"});
-  o["memory_kb_hashed"] = at(r, {"stats", "memory_kb", "hashed"});
-  o["memory_kb_dense"] = at(r, {"stats", "memory_kb", "dense"});
-  o["sat_candidates_per_obb"] = at(r, {"stats", "sat_candidates_per_obb", "mean"});
-  o["rewire_rate"] = at(r, {"stats", "rewire_rate"});
+  o["grid_hit_rate"] = stat_at(r, plan_stats().at("grid_hit_rate"));
+  o["visited_cells_mean"] = stat_at(r, plan_stats().of(&PlanStats::visited_cells), "mean");
+  o["probe_depth_p50"] = stat_at(r, plan_stats().of(&PlanStats::probe_depth), "p50");
+  o["probe_depth_p90"] = stat_at(r, plan_stats().of(&PlanStats::probe_depth), "p90");
+  o["probe_depth_p99"] = stat_at(r, plan_stats().of(&PlanStats::probe_depth), "p99");
+  o["load_factor"] = stat_at(r, plan_stats().of(&PlanStats::load_factor));
+  o["memory_kb_hashed"] = stat_at(r, plan_stats().of(&PlanStats::memory_kb_hashed));
+  o["memory_kb_dense"] = stat_at(r, plan_stats().of(&PlanStats::memory_kb_dense));
+  o["sat_candidates_per_obb"] =
+      stat_at(r, plan_stats().of(&PlanStats::sat_candidates_per_obb), "mean");
+  o["rewire_rate"] = stat_at(r, plan_stats().at("rewire_rate"));
   return o;
 }
 
@@ -91,9 +110,9 @@ Json cpu_row(const EvalRow& row, const std::string& planner, const Json& r) {
   o["wall_ms_mean"] = at(r, {"summary", "wall_ms", "mean"});
   o["path_cost_mean"] = at(r, {"summary", "path_cost"});
   o["iterations_mean"] = at(r, {"summary", "iterations_mean"});
-  const Json iterations = at(r, {"stats", "iterations"});
-  const Json distances = at(r, {"stats", "distance_evals"});
-  const Json sats = at(r, {"stats", "sat_tests"});
+  const Json iterations = stat_at(r, plan_stats().of(&PlanStats::iterations));
+  const Json distances = stat_at(r, plan_stats().of(&PlanStats::distance_evals));
+  const Json sats = stat_at(r, plan_stats().of(&PlanStats::sat_tests));
   o["distance_evals_per_iteration"] = ratio(distances, iterations);
   o["sat_tests_per_iteration"] = ratio(sats, iterations);
   // Work as bench-planners counts it: a full SAT test's multiplies and D per distance.
@@ -305,8 +324,8 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
         o["multi_resolution"] = row.value == "true";
         o["latency_ms_mean"] = latency;
         multires[{row.robot, row.value}] = r;
-        o["grid_hit_rate"] = at(r, {"stats", "grid_hit_rate"});
-        o["visited_cells_mean"] = at(r, {"stats", "visited_cells", "mean"});
+        o["grid_hit_rate"] = stat_at(r, plan_stats().at("grid_hit_rate"));
+        o["visited_cells_mean"] = stat_at(r, plan_stats().of(&PlanStats::visited_cells), "mean");
         e["multires"].push_back(o);
       } else if (part.name == "dse-parallelism") {
         Json o = base_row(row);
@@ -321,10 +340,10 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
       } else if (part.name == "dse-memory") {
         Json o = base_row(row);
         o["entries"] = std::stoi(row.value);
-        o["memory_kb"] = at(r, {"stats", "memory_kb", "hashed"});
-        o["probe_depth_mean"] = at(r, {"stats", "probe_depth", "mean"});
-        o["probe_depth_p99"] = at(r, {"stats", "probe_depth", "p99"});
-        o["load_factor"] = at(r, {"stats", "load_factor"});
+        o["memory_kb"] = stat_at(r, plan_stats().of(&PlanStats::memory_kb_hashed));
+        o["probe_depth_mean"] = stat_at(r, plan_stats().of(&PlanStats::probe_depth), "mean");
+        o["probe_depth_p99"] = stat_at(r, plan_stats().of(&PlanStats::probe_depth), "p99");
+        o["load_factor"] = stat_at(r, plan_stats().of(&PlanStats::load_factor));
         o["latency_ms_mean"] = latency;
         o["area_mm2"] = at(r, {"area", "total_mm2"});
         e["dse_memory"].push_back(o);
