@@ -9,11 +9,11 @@
 namespace scalempa {
 
 PortedMemory::PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig& config,
-                           const Clock& clock, std::vector<std::string> banks)
+                           const Clock& clock, std::vector<std::string> groups)
     : sc_core::sc_module(name), socket("socket"), config_(config), clock_(clock) {
-  for (auto& b : banks) {
-    banks_.push_back({std::move(b), 0, 0, 0});
-    calendars_.emplace_back(config.ports, bank_count());
+  for (auto& b : groups) {
+    groups_.push_back({std::move(b), 0, 0, 0});
+    calendars_.emplace_back(config.ports, interleave_ways());
   }
   socket.register_b_transport(this, &PortedMemory::b_transport);
 }
@@ -21,7 +21,7 @@ PortedMemory::PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig
 ModuleDesign PortedMemory::ported(ModuleDesign m, const std::string& section) const {
   for (SramBank& b : m.banks) {
     b.ports = ports();
-    b.banks = bank_count();
+    b.interleave_ways = interleave_ways();
     b.ports_key = section + ".ports";
   }
   return m;
@@ -38,13 +38,13 @@ void PortedMemory::check_id_width(std::int64_t count, int bits, const std::strin
 
 std::int64_t PortedMemory::accesses() const {
   std::int64_t n = 0;
-  for (const auto& b : banks_) n += b.reads + b.writes;
+  for (const auto& b : groups_) n += b.reads + b.writes;
   return n;
 }
 
 std::int64_t PortedMemory::queue_cycles() const {
   std::int64_t n = 0;
-  for (const auto& b : banks_) n += b.queue_cycles;
+  for (const auto& b : groups_) n += b.queue_cycles;
   return n;
 }
 
@@ -52,11 +52,11 @@ std::int64_t PortedMemory::book(int group, std::int64_t from, std::int64_t earli
                                 std::int64_t address, bool write) {
   const auto g = static_cast<std::size_t>(group);
   const std::int64_t start = calendars_[g].book(from, address);
-  banks_[g].queue_cycles += std::max<std::int64_t>(0, start - earliest);
+  groups_[g].queue_cycles += std::max<std::int64_t>(0, start - earliest);
   if (write) {
-    ++banks_[g].writes;
+    ++groups_[g].writes;
   } else {
-    ++banks_[g].reads;
+    ++groups_[g].reads;
   }
   return start + config_.latency;
 }
@@ -70,9 +70,9 @@ std::int64_t PortedMemory::book_run(const AccessExtension& ext, bool write, std:
     // (every port free): waiting longer than that is contention, which book() counts. It is
     // booked from arrival, so it still takes any earlier slot a bank conflict left open.
     if (ext.dependent) {
-      ready = book(ext.bank, ready, ready, address, write);
+      ready = book(ext.group, ready, ready, address, write);
     } else {
-      ready = book(ext.bank, arrival, arrival + i / config_.ports, address, write);
+      ready = book(ext.group, arrival, arrival + i / config_.ports, address, write);
     }
     done = std::max(done, ready);
   }
@@ -82,7 +82,7 @@ std::int64_t PortedMemory::book_run(const AccessExtension& ext, bool write, std:
 std::int64_t PortedMemory::book_chains(const AccessChains& chains, std::int64_t arrival) {
   std::int64_t done = arrival;
   std::int64_t ready = arrival;
-  started_.assign(banks_.size(), 0);  // chains begun per group, for their earliest issue
+  started_.assign(groups_.size(), 0);  // chains begun per group, for their earliest issue
   for (const AccessChains::Step& s : chains.steps()) {
     const auto g = static_cast<std::size_t>(s.group);
     for (int i = 0; i < s.count; ++i) {
@@ -106,13 +106,13 @@ void PortedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc
   trans.get_extension(ext);
   const AccessExtension plain;  // a transaction without the extension: one access to group 0
   const AccessExtension& e = ext ? *ext : plain;
-  const int groups = static_cast<int>(banks_.size());
+  const int groups = static_cast<int>(groups_.size());
   bool ok = true;
   if (e.chains) {
     for (const AccessChains::Step& s : e.chains->steps())
       ok = ok && s.group >= 0 && s.group < groups && s.count >= 0 && s.not_before >= 0;
   } else {
-    ok = e.bank >= 0 && e.bank < groups && e.count >= 0;
+    ok = e.group >= 0 && e.group < groups && e.count >= 0;
   }
   if (!ok) {
     trans.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
@@ -143,18 +143,18 @@ std::int64_t MemoryLink::transport(const Clock& clock, AccessExtension& ext, boo
   // something to simulate past.
   if (!trans.is_response_ok()) {
     throw std::logic_error(std::string(socket.name()) + ": access to group " +
-                           std::to_string(ext.bank) + " refused: " + trans.get_response_string());
+                           std::to_string(ext.group) + " refused: " + trans.get_response_string());
   }
   return clock.to_cycles(sc_core::sc_time_stamp() + delay);
 }
 
-std::int64_t MemoryLink::reserve(const Clock& clock, int bank, int count, bool dependent,
+std::int64_t MemoryLink::reserve(const Clock& clock, int group, int count, bool dependent,
                                  bool write) {
   if (count <= 0) return clock.now();
   AccessExtension ext;
   ext.count = count;
   ext.dependent = dependent;
-  ext.bank = bank;
+  ext.group = group;
   return transport(clock, ext, write);
 }
 
@@ -167,10 +167,10 @@ std::int64_t MemoryLink::reserve_chains(const Clock& clock, const AccessChains& 
   return transport(clock, ext, write);
 }
 
-std::int64_t MemoryLink::access(const Clock& clock, int bank, int count, bool dependent,
+std::int64_t MemoryLink::access(const Clock& clock, int group, int count, bool dependent,
                                 bool write) {
   const std::int64_t t0 = clock.now();
-  clock.wait(reserve(clock, bank, count, dependent, write) - t0);
+  clock.wait(reserve(clock, group, count, dependent, write) - t0);
   return clock.now() - t0;
 }
 

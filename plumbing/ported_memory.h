@@ -39,9 +39,10 @@ namespace scalempa {
 struct AccessExtension : tlm::tlm_extension<AccessExtension> {
   int count = 1;
   bool dependent = false;
-  int bank = 0;                                     // the port group
-  std::int64_t address = SlotCalendar::kNoAddress;  // the first access's, for bank conflicts
-  // If set, the transaction is these chains instead (count, dependent, bank, address unused).
+  int group = 0;  // the port group
+  // The first access's word address, for conflicts between interleaved banks.
+  std::int64_t address = SlotCalendar::kNoAddress;
+  // If set, the transaction is these chains instead (count, dependent, group, address unused).
   const AccessChains* chains = nullptr;
 
   tlm::tlm_extension_base* clone() const override { return new AccessExtension(*this); }
@@ -65,21 +66,22 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
       socket;
 
   PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig& config, const Clock& clock,
-               std::vector<std::string> banks);
+               std::vector<std::string> groups);
 
   int ports() const { return config_.ports; }  // per port group
   int latency() const { return config_.latency; }
-  // Word banks per port group (1: unbanked; the `banks` key's 0 means the same).
-  int bank_count() const { return config_.banks > 1 ? config_.banks : 1; }
+  // The banks a port group's words are interleaved over (the `banks` key; 1: not interleaved,
+  // which its 0 means too).
+  int interleave_ways() const { return config_.banks > 1 ? config_.banks : 1; }
   // Reads, writes and queue cycles per port group, in the order the memory named its groups.
-  const std::vector<BankStats>& banks() const { return banks_; }
+  const std::vector<BankStats>& port_groups() const { return groups_; }
   std::int64_t accesses() const;
   // Cycles accesses waited beyond their earliest possible issue: an independent burst's k-th
   // access (and a chain set's k-th chain) could issue k / ports cycles after arrival, a chain's
   // next access when the previous one's data is back; anything later is contention.
   std::int64_t queue_cycles() const;
   std::int64_t queue_cycles(int group) const {
-    return banks_[static_cast<std::size_t>(group)].queue_cycles;
+    return groups_[static_cast<std::size_t>(group)].queue_cycles;
   }
   std::int64_t busy_port_cycles() const { return accesses(); }  // one issue cycle per access
 
@@ -103,13 +105,13 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
 
   MemoryPortsConfig config_;
   const Clock& clock_;
-  std::vector<BankStats> banks_;         // with each group's queue cycles
+  std::vector<BankStats> groups_;        // with each group's queue cycles
   std::vector<SlotCalendar> calendars_;  // per port group
   std::vector<int> started_;  // book_chains' chains begun per group, kept to avoid reallocating
 };
 
-// Bank numbers of the hash-grid memories.
-enum HashBank { kGridBank = 0, kLinkedBank = 1 };
+// The port groups of the hash-grid memories: the Grid Memory and the Linked Memory.
+enum HashPortGroup { kGridGroup = 0, kLinkedGroup = 1 };
 
 // An initiator's handle on a memory subsystem: runs of accesses, waited for in the calling
 // thread, and the memory's contents. It names the memory it must be bound to; the top level
@@ -129,15 +131,15 @@ class MemoryLink {
     socket.bind(target.socket);
     contents_port.bind(target);
   }
-  // Issues `count` accesses to port group `bank` (dependent: each after the previous one's data
+  // Issues `count` accesses to port group `group` (dependent: each after the previous one's data
   // is back; independent: as the group's ports allow) and waits until the last one's data is
   // back. Returns the cycles it took.
-  std::int64_t access(const Clock& clock, int bank, int count, bool dependent, bool write);
+  std::int64_t access(const Clock& clock, int group, int count, bool dependent, bool write);
   // Issues every chain at once and waits until the last data is back. Returns the cycles taken.
   std::int64_t access_chains(const Clock& clock, const AccessChains& chains);
   // The same without waiting: books the accesses from now and returns the cycle the last data
   // is back, so the caller can do other work meanwhile (and wait for it when it needs the data).
-  std::int64_t reserve(const Clock& clock, int bank, int count, bool dependent, bool write);
+  std::int64_t reserve(const Clock& clock, int group, int count, bool dependent, bool write);
   std::int64_t reserve_chains(const Clock& clock, const AccessChains& chains);
   // The memory's data structure, as the memory's header documents it (C: a models/ type).
   template <class C>

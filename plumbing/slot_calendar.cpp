@@ -8,14 +8,14 @@ namespace {
 constexpr std::size_t kInitialWindow = 64;  // cycles; grows by doubling when a booking needs it
 }
 
-SlotCalendar::SlotCalendar(int ports, int banks)
-    : ports_(ports), banks_(banks), ring_(kInitialWindow), mask_(kInitialWindow - 1) {}
+SlotCalendar::SlotCalendar(int ports, int interleave_ways)
+    : ports_(ports), ways_(interleave_ways), ring_(kInitialWindow), mask_(kInitialWindow - 1) {}
 
 std::int64_t SlotCalendar::book(std::int64_t earliest, std::int64_t address) {
   // Cycles before full_to_ have no port left, so the search starts after them.
   std::int64_t c = std::max({earliest, base_, full_to_});
   const std::uint64_t bit =
-      banks_ > 1 && address >= 0 ? std::uint64_t{1} << static_cast<unsigned>(address % banks_) : 0;
+      ways_ > 1 && address >= 0 ? std::uint64_t{1} << static_cast<unsigned>(address % ways_) : 0;
   for (;; ++c) {
     if (c >= base_ + static_cast<std::int64_t>(ring_.size())) grow(c);
     Slot& s = slot(c);

@@ -1,7 +1,8 @@
 #pragma once
 // The issue slots of one port group of a memory, cycle by cycle: each of `ports` ports starts one
-// access per cycle, and with `banks` > 1 an access that carries an address also needs its bank
-// (address % banks) to be free in that cycle. A request books the first cycle at or after its
+// access per cycle, and with interleave_ways > 1 (the memory's `banks` key: its words spread over
+// that many banks) an access that carries an address also needs its bank (address % ways) to be
+// free in that cycle. A request books the first cycle at or after its
 // earliest issue that has both, so an access arriving between the accesses of a dependent chain
 // fills the idle cycles the chain leaves instead of queueing behind it.
 //
@@ -17,7 +18,7 @@ class SlotCalendar {
  public:
   static constexpr std::int64_t kNoAddress = -1;
 
-  SlotCalendar(int ports, int banks);
+  SlotCalendar(int ports, int interleave_ways);
 
   // Books one access: the first cycle >= earliest with a free port (and its bank free, for an
   // access with an address). Returns that cycle.
@@ -26,7 +27,7 @@ class SlotCalendar {
   void advance(std::int64_t now);
 
   int ports() const { return ports_; }
-  int banks() const { return banks_; }
+  int interleave_ways() const { return ways_; }
   // Accesses booked in `cycle` (0 for a cycle already forgotten or never booked), for tests.
   int booked(std::int64_t cycle) const;
 
@@ -39,7 +40,7 @@ class SlotCalendar {
   void grow(std::int64_t cycle);  // makes `cycle` part of the window
 
   int ports_;
-  int banks_;
+  int ways_;
   std::vector<Slot> ring_;  // power-of-two size; cycle c lives at c & mask_
   std::size_t mask_;
   std::int64_t base_ = 0;     // the window: [base_, base_ + ring_.size())

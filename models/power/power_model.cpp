@@ -115,7 +115,7 @@ BankArea cut_into_macros(const SramBank& bank, const TechTable& t) {
   BankArea b;
   b.bank = bank;
   if (bank.words <= 0 || bank.word_bits <= 0) return b;
-  const std::int64_t banks = std::max(1, bank.banks);
+  const std::int64_t banks = std::max(1, bank.interleave_ways);
   const std::int64_t ports = std::max(1, bank.ports);
   b.columns = static_cast<int>(
       ceil_div(bank.word_bits, static_cast<std::int64_t>(t.sram_macro.max_width_bits)));
@@ -343,7 +343,7 @@ Json area_json(const AreaResult& area, const EnergyResult& energy, std::int64_t 
                        {"word_bits", b.bank.word_bits},
                        {"kb", b.bank.kb()},
                        {"ports", std::max(1, b.bank.ports)},
-                       {"word_banks", std::max(1, b.bank.banks)},
+                       {"word_banks", std::max(1, b.bank.interleave_ways)},
                        {"macros",
                         {{"columns", b.columns},
                          {"rows", b.rows},

@@ -48,8 +48,9 @@ struct FifoPart {
 };
 
 // An SRAM bank: `words` words of `word_bits` bits. Named as in the timed model (memory, bank):
-// a memory's port group. Its macros have `ports` ports, and with `banks` > 1 its words are
-// interleaved over that many banks, each its own macros with their decoders and sense amplifiers.
+// the bank a memory's port group serves. Its macros have `ports` ports, and with
+// interleave_ways > 1 (the `banks` key) its words are spread over that many banks, each its own
+// macros with their decoders and sense amplifiers.
 struct SramBank {
   std::string memory;
   std::string bank;
@@ -57,7 +58,7 @@ struct SramBank {
   int word_bits = 0;
   std::string key;  // the config key that sizes it, named when the table has no macro for it
   int ports = 1;
-  int banks = 1;
+  int interleave_ways = 1;
   std::string ports_key = {};  // the config key of its ports, named when the table lacks the count
   double kb() const { return static_cast<double>(words) * word_bits / 8.0 / 1024.0; }
 };

@@ -200,8 +200,8 @@ class GridCollisionCheck : public CollisionCheckModule {
           t.stats.obstacle_probe_depth.add(a.cost.probes);
           t.stats.linked_hops += a.cost.hops;
           S.chains.begin_chain();
-          S.chains.step(kGridBank, a.cost.probes);
-          S.chains.step(kLinkedBank, a.cost.hops);
+          S.chains.step(kGridGroup, a.cost.probes);
+          S.chains.step(kLinkedGroup, a.cost.hops);
         }
       }
       grid_memory.access_chains(ctx_.clock, S.chains);

@@ -70,9 +70,9 @@ void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, b
   for (std::size_t i = 0; i < accesses.size(); ++i) {
     const CellAccess& a = accesses[i];
     chains.begin_chain(static_cast<int>(i + 1) * address);
-    chains.step(kGridBank, a.cost.probes, false);
-    if (write) chains.step(kGridBank, 1, true);
-    chains.step(kLinkedBank, a.cost.hops, write);
+    chains.step(kGridGroup, a.cost.probes, false);
+    if (write) chains.step(kGridGroup, 1, true);
+    chains.step(kLinkedGroup, a.cost.hops, write);
   }
   const std::int64_t addresses_done =
       ctx_.clock.now() + static_cast<std::int64_t>(accesses.size()) * address;
@@ -92,8 +92,8 @@ void GridSearchEngine::begin_batch() {
   // Memory, as the software grid counted them. The re-hash streams entry after entry, so each
   // group's traffic is an independent burst; it is charged as writes (a rewrite of the table).
   const MemoryCost& fold = index().last_fold();
-  const std::int64_t grid_done = memory.reserve(ctx_.clock, kGridBank, fold.probes, false, true);
-  const std::int64_t linked_done = memory.reserve(ctx_.clock, kLinkedBank, fold.hops, false, true);
+  const std::int64_t grid_done = memory.reserve(ctx_.clock, kGridGroup, fold.probes, false, true);
+  const std::int64_t linked_done = memory.reserve(ctx_.clock, kLinkedGroup, fold.hops, false, true);
   ctx_.clock.wait(std::max(grid_done, linked_done) - ctx_.clock.now());
 }
 

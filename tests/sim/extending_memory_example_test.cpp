@@ -123,7 +123,7 @@ class ExtendingMemoryExample : public SimTest {
     memory.start_task(rig.task);
     sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
     sc_core::sc_start();
-    const BankStats& samples = memory.banks().at(0);
+    const BankStats& samples = memory.port_groups().at(0);
     return {stage.burst_cycles, stage.chain_cycles,    stage.done_at, samples.reads,
             samples.writes,     memory.queue_cycles(), stage.stored};
   }

@@ -55,7 +55,7 @@ Overrides ports_and_latency(const std::string& memory_section, int ports, int la
 struct Request {
   int at = 0;
   int deltas = 0;
-  int group = kGridBank;
+  int group = kGridGroup;
   int count = 4;
   bool dependent = false;
   bool write = false;
@@ -133,7 +133,7 @@ class MemoryPortsTest : public SimTest {
   std::size_t first_ = 0;
 };
 
-Request burst(int count, int group = kGridBank) {
+Request burst(int count, int group = kGridGroup) {
   Request r;
   r.count = count;
   r.group = group;
@@ -227,7 +227,7 @@ TEST_F(MemoryPortsTest, TwoSimultaneousBurstsShareThePorts) {
   EXPECT_EQ(done(0), 50);
   EXPECT_EQ(done(1), 100);
   EXPECT_EQ(memory().queue_cycles(), 100 * 50);
-  EXPECT_EQ(memory().queue_cycles(kGridBank), 100 * 50);
+  EXPECT_EQ(memory().queue_cycles(kGridGroup), 100 * 50);
 }
 
 TEST_F(MemoryPortsTest, BurstBehindAChainTakesTheCyclesTheChainLeavesIdle) {
@@ -246,7 +246,7 @@ TEST_F(MemoryPortsTest, BurstBehindAChainTakesTheCyclesTheChainLeavesIdle) {
 TEST_F(MemoryPortsTest, GridAndLinkedMemoryArePortGroupsOfTheirOwn) {
   // 1 port per group, latency 1: 10 accesses to each group at cycle 0 issue side by side in
   // cycles 0..9 (back at 10), neither waiting for the other.
-  Request linked = burst(10, kLinkedBank);
+  Request linked = burst(10, kLinkedGroup);
   linked.deltas = 1;
   build(1, 1, {{burst(10)}, {linked}});
   sc_core::sc_start();
@@ -278,8 +278,8 @@ AccessChains cell_chains(int cells, int probes, int hops, int address_every = 0)
   AccessChains c;
   for (int k = 0; k < cells; ++k) {
     c.begin_chain(address_every * (k + 1));
-    c.step(kGridBank, probes);
-    c.step(kLinkedBank, hops);
+    c.step(kGridGroup, probes);
+    c.step(kLinkedGroup, hops);
   }
   return c;
 }
@@ -302,10 +302,10 @@ TEST_F(MemoryPortsTest, IndependentChainsPipelineOnOnePort) {
   build(1, 3, {{chains_request(cell_chains(4, 3, 2))}});
   sc_core::sc_start();
   EXPECT_EQ(done(0), 24);
-  EXPECT_EQ(memory().queue_cycles(kGridBank), 6);
-  EXPECT_EQ(memory().queue_cycles(kLinkedBank), 0);
-  EXPECT_EQ(memory().banks()[kGridBank].reads, 12);
-  EXPECT_EQ(memory().banks()[kLinkedBank].reads, 8);
+  EXPECT_EQ(memory().queue_cycles(kGridGroup), 6);
+  EXPECT_EQ(memory().queue_cycles(kLinkedGroup), 0);
+  EXPECT_EQ(memory().port_groups()[kGridGroup].reads, 12);
+  EXPECT_EQ(memory().port_groups()[kLinkedGroup].reads, 8);
 }
 
 TEST_F(MemoryPortsTest, IndependentChainsUseEveryPort) {
@@ -329,7 +329,7 @@ TEST_F(MemoryPortsTest, ChainsWaitForTheirAddresses) {
 // Four independent reads at word addresses 0, 2, 4, 1, on 2 ports.
 AccessChains reads_at(const std::vector<int>& addresses) {
   AccessChains c;
-  for (int a : addresses) c.single(kGridBank, false, a);
+  for (int a : addresses) c.single(kGridGroup, false, a);
   return c;
 }
 
@@ -339,7 +339,7 @@ TEST_F(MemoryPortsTest, AccessesToTheSameBankConflict) {
   sc_core::sc_start();
   EXPECT_EQ(done(0), 2);
   EXPECT_EQ(memory().queue_cycles(), 0);
-  EXPECT_EQ(memory().bank_count(), 1);
+  EXPECT_EQ(memory().interleave_ways(), 1);
   // 2 banks: 0, 2 and 4 are all in bank 0, one per cycle: 0, 1, 2; address 1 (bank 1) shares
   // cycle 0. Back at 3. Read k could issue at k / 2: 0, 0, 1, 1; it issued at 0, 1, 2, 0: 2
   // cycles of queueing.
@@ -348,7 +348,7 @@ TEST_F(MemoryPortsTest, AccessesToTheSameBankConflict) {
   sc_core::sc_start();
   EXPECT_EQ(done(0), 3);
   EXPECT_EQ(memory().queue_cycles(), 2);
-  EXPECT_EQ(memory().bank_count(), 2);
+  EXPECT_EQ(memory().interleave_ways(), 2);
 }
 
 TEST_F(MemoryPortsTest, ReserveBooksWithoutWaiting) {
@@ -400,18 +400,18 @@ TEST_F(MemoryPortsTest, EachMemoryTakesItsPortsAndLatencyFromItsSection) {
     const auto m = make_memory(memory, rig.ctx);
     EXPECT_EQ(m->ports(), ports);
     EXPECT_EQ(m->latency(), latency);
-    EXPECT_EQ(m->bank_count(), ports + 1);
+    EXPECT_EQ(m->interleave_ways(), ports + 1);
   }
 }
 
 TEST_F(MemoryPortsTest, ReadsAndWritesAreCountedPerBank) {
   Rig rig({});
   const auto memory = make_memory(kMemory, rig.ctx);
-  ASSERT_EQ(memory->banks().size(), 2u);
+  ASSERT_EQ(memory->port_groups().size(), 2u);
   Request grid_reads;
   grid_reads.count = 3;
   Request linked_writes;
-  linked_writes.group = kLinkedBank;
+  linked_writes.group = kLinkedGroup;
   linked_writes.count = 2;
   linked_writes.write = true;
   Request chain_reads;
@@ -425,13 +425,13 @@ TEST_F(MemoryPortsTest, ReadsAndWritesAreCountedPerBank) {
   a.link.bind(*memory);
   b.link.bind(*memory);
   sc_core::sc_start();
-  const std::vector<BankStats>& banks = memory->banks();
-  EXPECT_EQ(banks[kGridBank].name, "grid");
-  EXPECT_EQ(banks[kGridBank].reads, 3 + 4);
-  EXPECT_EQ(banks[kGridBank].writes, 1);
-  EXPECT_EQ(banks[kLinkedBank].name, "linked");
-  EXPECT_EQ(banks[kLinkedBank].reads, 0);
-  EXPECT_EQ(banks[kLinkedBank].writes, 2);
+  const std::vector<BankStats>& banks = memory->port_groups();
+  EXPECT_EQ(banks[kGridGroup].name, "grid");
+  EXPECT_EQ(banks[kGridGroup].reads, 3 + 4);
+  EXPECT_EQ(banks[kGridGroup].writes, 1);
+  EXPECT_EQ(banks[kLinkedGroup].name, "linked");
+  EXPECT_EQ(banks[kLinkedGroup].reads, 0);
+  EXPECT_EQ(banks[kLinkedGroup].writes, 2);
   EXPECT_EQ(memory->accesses(), 10);
   // One issue cycle per access, whichever bank and whether it waited.
   EXPECT_EQ(memory->busy_port_cycles(), 10);
@@ -475,9 +475,9 @@ class RawInitiator : public sc_core::sc_module {
   std::vector<Sent> sent_;
 };
 
-AccessExtension access_to(int bank, int count) {
+AccessExtension access_to(int group, int count) {
   AccessExtension e;
-  e.bank = bank;
+  e.group = group;
   e.count = count;
   return e;
 }
@@ -487,8 +487,8 @@ TEST_F(MemoryPortsTest, OutOfRangeBankOrNegativeCountIsAnAddressError) {
   const auto memory = make_memory(kMemory, rig.ctx);
   RawInitiator raw("raw", {{access_to(2, 1), false},
                            {access_to(-1, 1), true},
-                           {access_to(kGridBank, -1), false},
-                           {access_to(kLinkedBank, 1), false}});
+                           {access_to(kGridGroup, -1), false},
+                           {access_to(kLinkedGroup, 1), false}});
   raw.socket.bind(memory->socket);
   sc_core::sc_start();
   ASSERT_EQ(raw.answers.size(), 4u);
@@ -502,8 +502,8 @@ TEST_F(MemoryPortsTest, OutOfRangeBankOrNegativeCountIsAnAddressError) {
   EXPECT_EQ(raw.answers[3].status, tlm::TLM_OK_RESPONSE);
   EXPECT_EQ(raw.answers[3].delay,
             rig.ctx.clock.cycles(rig.config.architecture.memories.obstacle_hash_grid.latency));
-  EXPECT_EQ(memory->banks()[kGridBank].reads + memory->banks()[kGridBank].writes, 0);
-  EXPECT_EQ(memory->banks()[kLinkedBank].reads, 1);
+  EXPECT_EQ(memory->port_groups()[kGridGroup].reads + memory->port_groups()[kGridGroup].writes, 0);
+  EXPECT_EQ(memory->port_groups()[kLinkedGroup].reads, 1);
   EXPECT_EQ(memory->queue_cycles(), 0);
 }
 
@@ -516,7 +516,7 @@ TEST_F(MemoryPortsTest, TransactionWithoutExtensionIsOneAccessToBankZero) {
   ASSERT_EQ(raw.answers.size(), 1u);
   EXPECT_EQ(raw.answers[0].status, tlm::TLM_OK_RESPONSE);
   EXPECT_EQ(raw.answers[0].delay, rig.ctx.clock.cycles(3));
-  EXPECT_EQ(memory->banks()[kGridBank].writes, 1);
+  EXPECT_EQ(memory->port_groups()[kGridGroup].writes, 1);
   EXPECT_EQ(memory->accesses(), 1);
 }
 

@@ -212,8 +212,8 @@ void macros(std::ostream& o, const AreaResult& a) {
       o << "  " << pad(b.bank.memory + "." + b.bank.bank, 34) << b.columns << " x " << b.rows
         << " of " << b.macro_width << " b x " << fixed(b.macro_kb, 2) << " KB, "
         << std::max(1, b.bank.ports) << (b.bank.ports > 1 ? " ports" : " port") << " (area x"
-        << fixed(b.port_factors.area, 2) << "), " << std::max(1, b.bank.banks)
-        << (b.bank.banks > 1 ? " banks, " : " bank, ") << b.select_gates
+        << fixed(b.port_factors.area, 2) << "), " << std::max(1, b.bank.interleave_ways)
+        << (b.bank.interleave_ways > 1 ? " banks, " : " bank, ") << b.select_gates
         << " select gates: " << fixed(b.area_um2 * 1e-6, 3) << "\n";
     }
   }

@@ -186,7 +186,7 @@ RunActivity Accelerator::activity_so_far() const {
       a.banks.push_back({module, b.name, b.reads, b.writes});
   }
   for (const PortedMemory* m : built_memories_)
-    for (const BankStats& b : m->banks()) a.banks.push_back({m->name(), b.name, b.reads, b.writes});
+    for (const BankStats& b : m->port_groups()) a.banks.push_back({m->name(), b.name, b.reads, b.writes});
   for (const FifoProbe* f : ctx_.fifos()) {
     const FifoStats s = f->stats();
     a.fifos.push_back({s.name, s.writes, s.reads});
@@ -221,7 +221,7 @@ SimRunResult Accelerator::collect() const {
   }
   for (const PortedMemory* m : built_memories_)
     r.memories.push_back(
-        {m->name(), m->ports(), m->latency(), m->banks(), m->queue_cycles(), r.total_cycles});
+        {m->name(), m->ports(), m->latency(), m->port_groups(), m->queue_cycles(), r.total_cycles});
   return r;
 }
 
