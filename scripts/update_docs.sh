@@ -25,6 +25,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # name | file the block (or output) is in | tier (cheap: default; long: --all only)
 recipes="
 worked-example|README.md|cheap
+usage|docs/user-guide/commands.md|cheap
 check-config-keys|docs/user-guide/configs.md|cheap
 netlist-drone|docs/model/netlist.md|cheap
 serial-variant|docs/model/pipeline.md|cheap
@@ -175,6 +176,18 @@ session() {
 }
 
 recipe_worked-example() { session README.md worked-example; }
+# The usage: every command, then one command's options.
+recipe_usage() {
+  local dir
+  dir=$(fresh_dir usage)
+  echo '```'
+  echo '$ scalempa --help'
+  run_in "$dir" "scalempa --help"
+  echo
+  echo '$ scalempa run --help'
+  run_in "$dir" "scalempa run --help"
+  echo '```'
+}
 recipe_check-config-keys() { session docs/user-guide/configs.md check-config-keys; }
 recipe_prior-budgets() { session docs/model/prior-accelerators.md prior-budgets; }
 
