@@ -10,6 +10,7 @@
 #include "models/power/action_counter.h"
 #include "models/power/power_model.h"
 #include "plumbing/task_context.h"
+#include "plumbing/tunable_resource.h"
 
 namespace scalempa {
 
@@ -31,6 +32,9 @@ class HardwarePart {
   // What it is built of: functional units, multipliers, adders, comparators, register and FIFO
   // bits, SRAM banks. `name` is the module it is reported under.
   virtual ModuleDesign inventory() const = 0;
+  // Its resources that bench-resources halves and doubles (its lanes, units, ports), each with
+  // the unit kinds its report bound goes by; none by default.
+  virtual std::vector<TunableResource> tunables() const { return {}; }
   // A new task: per-task contents (a grid over the obstacles, a fresh index) are built here.
   virtual void start_task(TaskContext& task) { task_ = &task; }
   // The task is done: memory figures go into its statistics.

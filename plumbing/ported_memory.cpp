@@ -19,6 +19,21 @@ PortedMemory::PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig
   socket.register_b_transport(this, &PortedMemory::b_transport);
 }
 
+std::vector<TunableResource> PortedMemory::tunables() const {
+  std::string name = basename();
+  const std::string suffix = "_memory";
+  if (name.size() > suffix.size() &&
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+    name.resize(name.size() - suffix.size());
+  const std::string section = "memories." + name;
+  // Latency is no throughput: doubling it costs time whether or not the memory binds.
+  return {{section + ".ports", {basename()}, ""},
+          {section + ".latency",
+           {},
+           "timing, not hardware (the same macros; more latency buys no throughput)"},
+          {section + ".banks", {basename()}, ""}};
+}
+
 ModuleDesign PortedMemory::ported(ModuleDesign m, const std::string& section) const {
   for (SramBank& b : m.banks) {
     b.ports = ports();

@@ -82,6 +82,9 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
     return queue_cycles_[static_cast<std::size_t>(group)];
   }
   std::int64_t busy_port_cycles() const { return accesses(); }  // one issue cycle per access
+  // Its ports, latency and word banks (architecture.memories.NAME, NAME its name without
+  // "_memory"); the latency is timing, no hardware.
+  std::vector<TunableResource> tunables() const override;
 
  protected:
   // `m` with every SRAM bank built at this memory's ports and word banks, whose keys are under

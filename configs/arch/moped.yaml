@@ -18,7 +18,7 @@
 #    The check's rule and its unit (one distance per cycle) are ours: MOPED names the technique,
 #    not its mechanism. With exact search this plans what sequential RRT* plans.
 #  - approximate neighbour search (MOPED names it, not its rule): a nearest query stops after
-#    reading mbr_nn_leaves = 2 leaf records (ours; kernel MbrTreeIndex, so `plan` plans alike).
+#    reading mbr_tree.nn_leaves = 2 leaf records (ours; kernel MbrTreeIndex, so `plan` plans alike).
 #    On 10 drone / ViperX 300 tasks it keeps 0.99 / 0.91 of the exact nearest answers (1 leaf:
 #    0.93 / 0.74); neighbourhoods stay exact.
 #  - not modelled: the multi-level cache (every record read goes to its on-chip memory, one
@@ -35,12 +35,13 @@ neighbor_search:
   variant: mbr_tree
   lanes: 2
   distance_units: 1
-  mbr_bound_multipliers: 32
-  mbr_nn_leaves: 2   # approximate nearest search: at most 2 leaf records per query (ours; see above)
+  mbr_tree:
+    bound_multipliers: 32
+    nn_leaves: 2   # approximate nearest search: at most 2 leaf records per query (ours; see above)
 collision_check:
   variant: mbr_tree
   units: 2
-  box_testers: 8   # a node's 8 entries tested in one cycle (mbr_fanout 8)
+  box_testers: 8   # a node's 8 entries tested in one cycle (mbr_tree.fanout 8)
 tree_refinement:
   variant: speculative
   speculation_depth: 2

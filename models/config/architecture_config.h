@@ -8,6 +8,7 @@
 #include <string>
 
 #include "models/config/datapath_config.h"
+#include "models/config/variant_keys.h"
 #include "models/config/visitor.h"
 #include "models/power/tech_table.h"
 
@@ -136,8 +137,9 @@ struct FifoDepthsConfig {
 
 struct SamplingConfig {
   std::string variant = "lfsr";
-  int lfsr_lanes = 2;          // LFSR lanes (one sample each per batch); set by parallelism
-  int filter_comparators = 8;  // distance/cell comparisons per cycle in the sample filter
+  int lfsr_lanes = 2;            // LFSR lanes (one sample each per batch); set by parallelism
+  int filter_comparators = 8;    // distance/cell comparisons per cycle in the sample filter
+  VariantSections variant_keys;  // architecture.sampling.<variant>.* (variant_keys.h)
 
   template <class V>
   void visit(V& v) {
@@ -145,6 +147,7 @@ struct SamplingConfig {
     v.integer("lfsr_lanes", lfsr_lanes, between(1, 64),
               "LFSR lanes (default: architecture.parallelism)");
     v.integer("filter_comparators", filter_comparators, between(1, 1024), "filter width");
+    variant_keys.visit(v, variant);
   }
 };
 
@@ -161,15 +164,9 @@ struct NeighborSearchConfig {
   int distance_pipeline = 3;
   int steer_latency = 12;   // divide + square root + scale, per x_new
   int address_latency = 2;  // cell address (clamp + hash) per cell looked up
-  // The mbr_tree variant (modules/neighbor_search/mbr_tree_neighbor_search.cpp): entries per
-  // MBR-tree node (MOPED states none; 8 is our assumption), and the multipliers of each lane's
-  // bound unit, which evaluates a record's entries (box or point distances) during a traversal.
-  int mbr_fanout = 8;
-  int mbr_bound_multipliers = 8;
-  // MOPED's approximate neighbour search, as we read it: a nearest query stops after reading
-  // this many leaf records (0: exact). Neighbourhood queries stay exact. Kernel:
-  // MbrTreeIndex::nearest.
-  int mbr_nn_leaves = 0;
+  // The variants' own keys (architecture.neighbor_search.<variant>.*), declared by their
+  // registrations: mbr_tree's fanout, bound_multipliers and nn_leaves.
+  VariantSections variant_keys;
 
   template <class V>
   void visit(V& v) {
@@ -183,12 +180,7 @@ struct NeighborSearchConfig {
     v.integer("distance_pipeline", distance_pipeline, between(0, 64), "distance unit depth");
     v.integer("steer_latency", steer_latency, between(1, 1000), "steering cycles");
     v.integer("address_latency", address_latency, between(1, 1000), "cycles per cell address");
-    v.integer("mbr_fanout", mbr_fanout, between(4, 64),
-              "mbr_tree variant: entries per MBR-tree node (MOPED gives none; ours: 8)");
-    v.integer("mbr_bound_multipliers", mbr_bound_multipliers, between(1, 512),
-              "mbr_tree variant: multipliers of a lane's bound unit");
-    v.integer("mbr_nn_leaves", mbr_nn_leaves, between(0, 1 << 20),
-              "mbr_tree variant: leaf records a nearest query reads at most (0: exact)");
+    variant_keys.visit(v, variant);
   }
 };
 
@@ -197,10 +189,12 @@ struct NeighborSearchConfig {
 // here must agree with it.
 struct GridEngineConfig {
   std::string variant;
+  VariantSections variant_keys;  // architecture.grid_engine.<variant>.* (variant_keys.h)
 
   template <class V>
   void visit(V& v) {
     v.text("variant", variant, {}, "module variant (empty: follows neighbor_search.variant)");
+    variant_keys.visit(v, variant);
   }
 };
 
@@ -217,14 +211,15 @@ struct CollisionCheckConfig {
   // test (Sec. III-A), "ericson" the 117 and 96 of models/geometry/sat.h. It sets the cycles per
   // test, the SAT adders and comparators per multiplier, and the energy of a test.
   std::string sat_formulation = "paper";
-  // The mbr_tree variant (modules/collision_check/mbr_tree_collision_check.cpp): entries per
-  // obstacle MBR-tree node (MOPED states none; 8 is ours, as for its node tree). Box testers per
-  // unit, each a box against a link's AABB per cycle: the mbr_tree variant's record entries, or
-  // the grid variant's loaded obstacle AABBs with planner.obstacle_grid.aabb_test. 2 is for the
-  // grid: a link collects few obstacles, and 8 testers ran the arms within 0.6% of 2, 1 within 5%
-  // (viperx300, 25 obstacles); configs/arch/moped.yaml sets 8, one node's entries per cycle.
-  int mbr_fanout = 8;
+  // Box testers per unit, each a box against a link's AABB per cycle: the mbr_tree variant's
+  // record entries, or the grid variant's loaded obstacle AABBs with
+  // planner.obstacle_grid.aabb_test. 2 is for the grid: a link collects few obstacles, and 8
+  // testers ran the arms within 0.6% of 2, 1 within 5% (viperx300, 25 obstacles);
+  // configs/arch/moped.yaml sets 8, one node's entries per cycle.
   int box_testers = 2;
+  // The variants' own keys (architecture.collision_check.<variant>.*), declared by their
+  // registrations: mbr_tree's fanout.
+  VariantSections variant_keys;
 
   template <class V>
   void visit(V& v) {
@@ -240,10 +235,9 @@ struct CollisionCheckConfig {
               "obstacle cells generated and tested at once per unit");
     v.text("sat_formulation", sat_formulation, {"paper", "ericson"},
            "SAT operation counts: paper 459/315, ericson 117/96 multiplies/additions");
-    v.integer("mbr_fanout", mbr_fanout, between(2, 64),
-              "mbr_tree variant: entries per obstacle MBR-tree node (MOPED gives none; ours: 8)");
     v.integer("box_testers", box_testers, between(1, 512),
               "box-against-link-AABB tests per cycle per unit (mbr_tree; grid with aabb_test)");
+    variant_keys.visit(v, variant);
   }
 };
 
@@ -263,6 +257,7 @@ struct TreeRefinementConfig {
   // search the plan is then the D = 1 plan. false: ScaleMPA's, the front's result stands.
   // It changes what is planned, so the planner gets it too (planner.reexecute_stale).
   bool reexecute = false;
+  VariantSections variant_keys;  // architecture.tree_refinement.<variant>.* (variant_keys.h)
 
   template <class V>
   void visit(V& v) {
@@ -274,6 +269,7 @@ struct TreeRefinementConfig {
            "re-run a batch's front that later commits made stale (MOPED's speculation)");
     v.check(!reexecute || speculation_depth > 1, "reexecute",
             "re-execution needs speculation_depth > 1 (at 1 no front is ever stale)");
+    variant_keys.visit(v, variant);
   }
 };
 

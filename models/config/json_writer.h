@@ -33,6 +33,7 @@ class JsonWriter : public ConfigVisitor {
     top()[key] = value;
   }
   void check(bool, const char*, const std::string&) override {}
+  bool every_variant_section() const override { return false; }
 
  protected:
   bool begin_section(const char* key, const char*) override;

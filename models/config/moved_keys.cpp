@@ -17,6 +17,21 @@ constexpr Move kMoves[] = {
     {"architecture.memories.obstacle_grid.", "architecture.memories.obstacle_hash_grid.", false},
 };
 
+// One key each. December 2026: keys only one variant reads moved into its own section
+// (architecture.<family>.<variant>, models/config/variant_keys.h).
+struct KeyMove {
+  const char* from;
+  const char* to;
+};
+constexpr KeyMove kKeyMoves[] = {
+    {"architecture.neighbor_search.mbr_fanout", "architecture.neighbor_search.mbr_tree.fanout"},
+    {"architecture.neighbor_search.mbr_bound_multipliers",
+     "architecture.neighbor_search.mbr_tree.bound_multipliers"},
+    {"architecture.neighbor_search.mbr_nn_leaves",
+     "architecture.neighbor_search.mbr_tree.nn_leaves"},
+    {"architecture.collision_check.mbr_fanout", "architecture.collision_check.mbr_tree.fanout"},
+};
+
 bool is_size_key(const std::string& k) {
   return k == "entries" || k == "local_capacity" || k == "linked_chunks" || k == "chunk_capacity";
 }
@@ -24,6 +39,9 @@ bool is_size_key(const std::string& k) {
 }  // namespace
 
 std::string moved_key_hint(const std::string& path) {
+  for (const KeyMove& m : kKeyMoves) {
+    if (path == m.from) return std::string("; it moved to ") + m.to;
+  }
   for (const Move& m : kMoves) {
     const std::string from = m.from;
     const std::string to = m.to;

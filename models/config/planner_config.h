@@ -4,9 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "models/config/collision_filter_kind.h"
 #include "models/config/datapath_config.h"
-#include "models/config/neighbor_index_kind.h"
+#include "models/config/kernel_twin.h"
 #include "models/config/visitor.h"
 
 namespace scalempa {
@@ -102,18 +101,14 @@ struct FeatureConfig {
   bool grid_collision_check = true;  // T3
   bool multi_resolution = true;      // off: one level (the finest)
   bool hashing = true;               // off: a dense grid (unbounded, to measure its footprint)
-  // Not a key: the kernel index the Neighbor Search variant follows (neighbor_index_kind.h),
-  // set with grid_neighbor_search by the checked config; kAuto follows grid_neighbor_search.
-  NeighborIndexKind neighbor_index = NeighborIndexKind::kAuto;
-  NeighborIndexKind index() const {
-    return resolve_neighbor_index(neighbor_index, grid_neighbor_search);
-  }
-  // Not a key either: the collision pre-filter the Collision Check variant follows
-  // (collision_filter_kind.h), set with grid_collision_check; kAuto follows grid_collision_check.
-  CollisionFilterKind collision_filter = CollisionFilterKind::kAuto;
-  CollisionFilterKind filter() const {
-    return resolve_collision_filter(collision_filter, grid_collision_check);
-  }
+  // Not keys: the software twins of the Neighbor Search and Collision Check variants
+  // (kernel_twin.h), set with grid_neighbor_search and grid_collision_check by the checked
+  // config. Empty: the grid's if the switch is on, brute force if it is off.
+  NeighborIndexTwin neighbor_index;
+  CollisionFilterTwin collision_filter;
+  // The twins the planner builds (defined in models/planning/kernel_twins.cpp).
+  NeighborIndexTwin index() const;
+  CollisionFilterTwin filter() const;
 
   template <class V>
   void visit(V& v) {
@@ -162,18 +157,9 @@ struct PlannerConfig {
   // Re-run a batch's front that later commits made stale
   // (architecture.tree_refinement.reexecute; see RrtKernel::revalidate).
   bool reexecute_stale = false;
-  // The MBR-tree index's fan-out (architecture.neighbor_search.mbr_fanout): its results are
-  // exact whatever the fan-out, so it changes only the work counted, not what is planned.
-  int mbr_fanout = 8;
   // The datapath's arithmetic (architecture.datapath): configurations, distances, kinematics
   // and the SAT in fixed point.
   DatapathConfig datapath;
-  // Leaf records an MBR-tree nearest query reads at most (architecture.neighbor_search.
-  // mbr_nn_leaves; 0: exact). This one changes what is planned.
-  int mbr_nn_leaves = 0;
-  // The obstacle MBR-tree's fan-out (architecture.collision_check.mbr_fanout): the same, for the
-  // collision pre-filter (which SAT tests are made, never their answers).
-  int obstacle_mbr_fanout = 8;
 
   double resolution() const { return collision_resolution > 0 ? collision_resolution : stride / 8; }
   double tolerance() const { return goal_tolerance > 0 ? goal_tolerance : stride; }

@@ -22,8 +22,10 @@ void apply_parallelism(RunConfig& c) {
 
 }  // namespace
 
-RunConfig load_run_config(const std::string& path, const Overrides& overrides) {
+RunConfig load_run_config(const std::string& path, const Overrides& overrides,
+                          const std::function<void(ArchitectureConfig&)>& declare) {
   RunConfig config;
+  if (declare) declare(config.architecture);
   config.sources.push_back({"config", path, "", ""});
   YamlLoader::load(path, config, data_config_dir(), &overrides, &config.origins, &config.sources);
   apply_parallelism(config);

@@ -2,6 +2,7 @@
 // A run config: a robot, a workload, planner parameters and an architecture. The robot, the
 // architecture and its technology table may be given inline or by name (robots/NAME.yaml,
 // arch/NAME.yaml, tech/NAME.yaml), found by resolve_config.
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -54,10 +55,7 @@ struct RunConfig {
     copy_memory_sizes(architecture.memories, planner);
     planner.speculation_depth = architecture.tree_refinement.speculation_depth;
     planner.reexecute_stale = architecture.tree_refinement.reexecute;
-    planner.mbr_fanout = architecture.neighbor_search.mbr_fanout;
-    planner.mbr_nn_leaves = architecture.neighbor_search.mbr_nn_leaves;
     planner.datapath = architecture.datapath;
-    planner.obstacle_mbr_fanout = architecture.collision_check.mbr_fanout;
     const auto& node = architecture.memories.multires_hash_grid;
     const auto& obstacle = architecture.memories.obstacle_hash_grid;
     v.check(
@@ -86,8 +84,11 @@ struct RunConfig {
 
 // Loads and checks a run config; throws InputError naming the file, line and key. A config that
 // names no technology table gets tech/28nm.yaml (kDefaultTech), resolved as if the architecture's
-// file (or, inline, the top file) had named it.
-RunConfig load_run_config(const std::string& path, const Overrides& overrides = {});
+// file (or, inline, the top file) had named it. `declare`, if given, gives the architecture's
+// families their variants' own key sections before loading (a variant registry does:
+// top/cli/checked_run.h); without it a variant's own key is unknown.
+RunConfig load_run_config(const std::string& path, const Overrides& overrides = {},
+                          const std::function<void(ArchitectureConfig&)>& declare = {});
 
 // The resolved config, as written into every report.
 nlohmann::ordered_json resolved_config_json(const RunConfig& config);

@@ -61,6 +61,11 @@ class ConfigVisitor {
     }
   }
 
+  // Whether a family visits the own sections of variants other than the selected one
+  // (models/config/variant_keys.h): loading and the key reference do, so any variant's key may be
+  // given; a writer of the resolved config does not, so it holds the selected variant's alone.
+  virtual bool every_variant_section() const { return true; }
+
   // A cross-field rule: if `ok` is false, loading fails naming the current file and
   // `key` within the current section. Writers ignore it.
   virtual void check(bool ok, const char* key, const std::string& what) = 0;

@@ -106,6 +106,13 @@ int CollisionCheckModule::fk_additions() const {
   return static_cast<int>(0.75 * kinematics_multiplies(ctx_.robot)) + 2 * rom_reads_per_point_;
 }
 
+std::vector<TunableResource> CollisionCheckModule::tunables() const {
+  return {{"collision_check.units",
+           {"cc_kinematics", "cc_cells", "cc_collector", "cc_box_test", "sat"},
+           ""},
+          {"collision_check.sat_units", {"sat"}, ""}};
+}
+
 ModuleDesign CollisionCheckModule::inventory() const {
   const int D = ctx_.arch.max_dof;
   const auto& cc = ctx_.arch.collision_check;

@@ -30,6 +30,8 @@ class CollisionCheckModule : public CollisionCheckIf {
 
   // The units, SAT units, kinematics, motion table and stage buffers; a variant adds its own.
   ModuleDesign inventory() const override;
+  // Its units and their SAT units; a variant adds its own (cell lanes, box testers).
+  std::vector<TunableResource> tunables() const override;
   // The task's SAT decision in the planner's arithmetic (ObstacleSat), as the kernel's checker.
   void start_task(TaskContext& task) override;
   // Multiplies of the robot's forward kinematics for one configuration (our estimate: a 3x4

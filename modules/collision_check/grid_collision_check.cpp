@@ -85,6 +85,14 @@ class GridCollisionCheck : public CollisionCheckModule {
 
   MemoryLink grid_memory;
 
+  // The cell generator's lanes, and the box testers with the AABB test only.
+  std::vector<TunableResource> tunables() const override {
+    std::vector<TunableResource> t = CollisionCheckModule::tunables();
+    t.push_back({"collision_check.cell_lanes", {"cc_cells"}, ""});
+    if (aabb_test_) t.push_back({"collision_check.box_testers", {"cc_box_test"}, ""});
+    return t;
+  }
+
   ModuleDesign inventory() const override {
     ModuleDesign m = CollisionCheckModule::inventory();
     m.note += ", obstacle-cell generation, collector";

@@ -32,7 +32,10 @@ class MbrTreeCollisionCheck : public CollisionCheckModule {
  public:
   MbrTreeCollisionCheck(sc_core::sc_module_name name, BuildContext& ctx)
       : CollisionCheckModule(name, ctx),
-        fanout_(ctx.arch.collision_check.mbr_fanout),
+        // Its own section (architecture.collision_check.mbr_tree), declared by its twin.
+        fanout_(static_cast<int>(
+            ctx.arch.collision_check.variant_keys.of(ctx.arch.collision_check.variant)
+                .integer_value("fanout"))),
         testers_(ctx.arch.collision_check.box_testers) {
     const int header = 8;  // entry count and leaf flag
     record_words_ = static_cast<int>(
@@ -53,6 +56,12 @@ class MbrTreeCollisionCheck : public CollisionCheckModule {
     tree_ = std::make_unique<ObstacleMbrTree>(task.task.obstacles, fanout_);
   }
 
+  std::vector<TunableResource> tunables() const override {
+    std::vector<TunableResource> t = CollisionCheckModule::tunables();
+    t.push_back({"collision_check.box_testers", {"cc_box_test"}, ""});
+    return t;
+  }
+
   ModuleDesign inventory() const override {
     ModuleDesign m = CollisionCheckModule::inventory();
     m.note += ", obstacle MBR-tree traversal, box testers";
@@ -70,7 +79,7 @@ class MbrTreeCollisionCheck : public CollisionCheckModule {
     const std::int64_t records =
         ObstacleMbrTree::max_nodes(ctx_.arch.memories.obstacle_obb.entries, fanout_);
     m.banks.push_back({"obstacle_obb_memory", "obstacle_mbr_nodes", records * record_words_,
-                       obb_bits(ctx_.arch), "architecture.collision_check.mbr_fanout"});
+                       obb_bits(ctx_.arch), "architecture.collision_check.mbr_tree.fanout"});
     return m;
   }
 

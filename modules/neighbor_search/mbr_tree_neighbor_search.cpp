@@ -19,7 +19,7 @@
 // after another (the next is chosen from every bound so far); near reads depth by depth, the
 // records of one depth as one burst (a child waits for its whole depth's parents, a little
 // stricter than for its own parent). Each record's entries are evaluated on the lane's bound
-// unit (`mbr_bound_multipliers` multipliers: an entry, a box bound or a point distance, is
+// unit (`bound_multipliers` multipliers: an entry, a box bound or a point distance, is
 // max(1, D) multiplies, so a record takes ceil(entries x D / multipliers) cycles). The leaf
 // entries hold the configurations, so nothing is left for the candidate collection and the
 // distance units (Found::candidates is 0).
@@ -51,8 +51,11 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
  public:
   MbrTreeNeighborSearch(sc_core::sc_module_name name, BuildContext& ctx)
       : NeighborSearchModule(name, ctx),
-        fanout_(ctx.arch.neighbor_search.mbr_fanout),
-        multipliers_(ctx.arch.neighbor_search.mbr_bound_multipliers),
+        // Its own section (architecture.neighbor_search.mbr_tree): fanout and nn_leaves from its
+        // twin's keys, bound_multipliers from its registration's.
+        keys_(ctx.arch.neighbor_search.variant_keys.of(ctx.arch.neighbor_search.variant)),
+        fanout_(static_cast<int>(keys_.integer_value("fanout"))),
+        multipliers_(static_cast<int>(keys_.integer_value("bound_multipliers"))),
         dof_(ctx.robot.dof()) {
     const int D = ctx.arch.max_dof;
     const int W = word_bits(ctx.arch);
@@ -84,8 +87,8 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
   void start_task(TaskContext& task) override {
     NeighborSearchModule::start_task(task);
     // The planner's search rule (exact or approximate), so the answers are the kernel's.
-    index_ =
-        std::make_unique<MbrTreeIndex>(task.kernel.tree(), fanout_, ctx_.planner.mbr_nn_leaves);
+    index_ = std::make_unique<MbrTreeIndex>(task.kernel.tree(), fanout_,
+                                            static_cast<int>(keys_.integer_value("nn_leaves")));
     ready_ = 0;
     inserting_ = false;
   }
@@ -115,7 +118,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
     const std::int64_t leaves = std::max<std::int64_t>(1, ceil_div(nodes, m_fill));
     const std::int64_t words = leaves * leaf_words_ + (records - leaves) * internal_words_;
     m.banks.push_back({"exploration_tree_memory", "mbr_nodes", words, word_bits_,
-                       "architecture.neighbor_search.mbr_fanout"});
+                       "architecture.neighbor_search.mbr_tree.fanout"});
     return m;
   }
 
@@ -209,6 +212,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
     }
   }
 
+  const VariantKeys keys_;
   int fanout_;
   int multipliers_;
   int dof_;

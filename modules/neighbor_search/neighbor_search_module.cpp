@@ -56,6 +56,11 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
   sc_core::sc_spawn([this] { dedup_stage(); }, "dedup");
 }
 
+std::vector<TunableResource> NeighborSearchModule::tunables() const {
+  return {{"neighbor_search.lanes", {"ns_lookup", "ns_steer"}, ""},
+          {"neighbor_search.distance_units", {"ns_distance"}, ""}};
+}
+
 ModuleDesign NeighborSearchModule::inventory() const {
   const int D = ctx_.arch.max_dof;
   const int config_bits = D * word_bits(ctx_.arch);

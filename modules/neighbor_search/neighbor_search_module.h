@@ -27,6 +27,8 @@ class NeighborSearchModule : public NeighborSearchIf {
   NeighborSearchModule(sc_core::sc_module_name name, BuildContext& ctx);
 
   ModuleDesign inventory() const override;
+  // Its lanes and its shared distance units.
+  std::vector<TunableResource> tunables() const override;
 
  protected:
   struct Found {

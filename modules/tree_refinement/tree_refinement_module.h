@@ -29,6 +29,9 @@ class TreeRefinementModule : public TreeRefinementIf {
   TreeRefinementModule(sc_core::sc_module_name name, BuildContext& ctx, int max_in_flight = 0);
 
   ModuleDesign inventory() const override;
+  std::vector<TunableResource> tunables() const override {
+    return {{"tree_refinement.cost_units", {"tr_refine"}, ""}};
+  }
   void start_task(TaskContext& task) override;
   const sc_core::sc_event& task_done() const override { return task_done_; }
 

@@ -42,8 +42,8 @@ void check_grid_engine(const RunConfig& config, const VariantRegistry& variants)
   const ArchitectureConfig& a = config.architecture;
   if (a.grid_engine.variant.empty()) return;
   const char* key = "architecture.grid_engine.variant";
-  const bool engine = variants.grid_engine.find(a.grid_engine.variant).technique;
-  const bool search = variants.neighbor_search.find(a.neighbor_search.variant).technique;
+  const bool engine = variants.grid_engine.find(a.grid_engine.variant).traits.technique;
+  const bool search = variants.neighbor_search.find(a.neighbor_search.variant).traits.technique;
   if (engine != search) {
     throw config.origins.error(
         key, "'" + a.grid_engine.variant + "' contradicts architecture.neighbor_search.variant '" +
@@ -79,21 +79,33 @@ void follow_sampler(RunConfig& config, const VariantRegistry& variants) {
   sampler = lfsr ? "lfsr" : "rng";
 }
 
+// The variant's own section as loaded (none if it declares no keys).
+VariantKeys own_section(const VariantSections& sections, const std::string& variant) {
+  return sections.has(variant) ? sections.of(variant) : VariantKeys();
+}
+
 }  // namespace
 
-RunConfig load_checked_config(const std::string& path, const Overrides& overrides) {
-  RunConfig config = load_run_config(path, overrides);
+RunConfig load_checked_config(const std::string& path, const Overrides& overrides,
+                              const VariantRegistry* registry) {
+  const VariantRegistry builtin = registry ? VariantRegistry() : builtin_variants();
+  const VariantRegistry& variants = registry ? *registry : builtin;
+  RunConfig config =
+      load_run_config(path, overrides, [&](ArchitectureConfig& a) { variants.declare_keys(a); });
   blamed(config, [&] {
-    const VariantRegistry variants = builtin_variants();
     follow_sampler(config, variants);
     const ArchitectureConfig& a = config.architecture;
     FeatureConfig& f = config.planner.features;
     follow_variant(config, variants, "neighbor_search", a.neighbor_search.variant,
                    "planner.features.grid_neighbor_search", f.grid_neighbor_search);
-    f.neighbor_index = variants.neighbor_search.find(a.neighbor_search.variant).index;
+    // The software twins, with the variants' sections as loaded.
+    f.neighbor_index = variants.neighbor_search.find(a.neighbor_search.variant).traits.index;
+    f.neighbor_index.keys = own_section(a.neighbor_search.variant_keys, a.neighbor_search.variant);
     follow_variant(config, variants, "collision_check", a.collision_check.variant,
                    "planner.features.grid_collision_check", f.grid_collision_check);
-    f.collision_filter = variants.collision_check.find(a.collision_check.variant).filter;
+    f.collision_filter = variants.collision_check.find(a.collision_check.variant).traits.filter;
+    f.collision_filter.keys =
+        own_section(a.collision_check.variant_keys, a.collision_check.variant);
     follow_variant(config, variants, "tree_refinement", a.tree_refinement.variant,
                    "planner.features.parallel_batches", f.parallel_batches);
     check_grid_engine(config, variants);

@@ -10,10 +10,15 @@
 
 namespace scalempa {
 
-// Loads the config and checks what it selects: module variants and the planner features that
-// follow them. (The built design's memories are checked against the technology table when it is
-// elaborated: by simulate(), and by check-config through describe_design().)
-RunConfig load_checked_config(const std::string& path, const Overrides& overrides);
+struct VariantRegistry;
+
+// Loads the config and checks what it selects: module variants, their own key sections
+// (architecture.<family>.<variant>.*) and the planner features and software twins that follow
+// them. (The built design's memories are checked against the technology table when it is
+// elaborated: by simulate(), and by check-config through describe_design().) `variants`: the
+// registry to check against; null: builtin_variants().
+RunConfig load_checked_config(const std::string& path, const Overrides& overrides,
+                              const VariantRegistry* variants = nullptr);
 
 // The robot and the tasks (from `tasks_file`, the config's workload.tasks_file, or generated),
 // with the planning bounds checked for that robot and each task's obstacle grid. With

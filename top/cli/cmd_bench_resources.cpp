@@ -25,6 +25,7 @@
 #include "models/util/output_files.h"
 #include "top/cli/args.h"
 #include "top/cli/certified_tasks.h"
+#include "top/cli/checked_run.h"
 #include "top/cli/child_runs.h"
 #include "top/cli/commands.h"
 #include "top/cli/resource_list.h"
@@ -92,6 +93,15 @@ int cmd_bench_resources(int argc, char** argv) {
     return ChildRun{exe + " run '" + config + "' --report " + report + sets + extra, report};
   };
 
+  // What the design builds, and each part's own resources (HardwarePart::tunables): the design
+  // needs the robot, not the tasks. Checked before any run, on the runs' own path.
+  Overrides overrides;
+  for (const std::string& s : args.sets()) add_override(overrides, s);
+  const RunConfig checked = load_checked_config(config, overrides);
+  Workload design_only;
+  design_only.robot = Robot::from_spec(checked.robot, checked.workload.workspace);
+  const BuiltParts built = built_parts(describe_design(checked, design_only));
+
   std::cerr << who << ": baseline\n";
   const Json base = run_child(who, run_of("base", "").command, (dir / "base.json").string());
   const Json& arch = base["config"]["architecture"];
@@ -104,9 +114,6 @@ int cmd_bench_resources(int argc, char** argv) {
   };
   std::vector<Point> points;
   std::vector<ChildRun> runs;
-  BuiltParts built;
-  for (const Json& m : base["memories"]) built.memories.push_back(m["name"].get<std::string>());
-  for (const Json& f : base["fifos"]) built.fifos.push_back(f["name"].get<std::string>());
   for (const Resource& r : resources(base["config"], built)) {
     if (r.free_reason == kNotBuilt) continue;  // a knob of a part this design does not have
     const int v = at_key(arch, r.key).get<int>();

@@ -31,9 +31,7 @@ int cmd_netlist(int argc, char** argv) {
                             config.robot.name + ", " + number_text(a.clock_mhz) +
                             " MHz, parallelism " + std::to_string(a.parallelism);
   const nlohmann::ordered_json resolved = resolved_config_json(config);
-  BuiltParts built;
-  for (const MemoryStats& m : d.memories) built.memories.push_back(m.name);
-  for (const FifoStats& f : d.fifos) built.fifos.push_back(f.name);
+  const BuiltParts built = built_parts(d);
   const std::string text = netlist_text(title, d, d.area) + "\n" +
                            resources_text(resources(resolved, built), resolved["architecture"]);
   if (args.has("--dot")) outputs.write(args.get("--dot"), netlist_dot(d));

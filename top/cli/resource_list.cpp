@@ -28,38 +28,35 @@ bool fifo_built(const std::string& key, const std::vector<std::string>& fifos) {
 
 }  // namespace
 
+BuiltParts built_parts(const DesignDescription& d) {
+  BuiltParts built;
+  for (const MemoryStats& m : d.memories) built.memories.push_back(m.name);
+  for (const FifoStats& f : d.fifos) built.fifos.push_back(f.name);
+  for (const PartInfo& p : d.parts)
+    built.tunables.insert(built.tunables.end(), p.tunables.begin(), p.tunables.end());
+  return built;
+}
+
 std::vector<Resource> resources(const nlohmann::ordered_json& config, const BuiltParts& built) {
   const auto& arch = config["architecture"];
   std::vector<Resource> out;
+  // The memories in the config's order: a built one's own list; one the design's variants do
+  // not build, its keys, marked so.
   for (const auto& [name, m] : arch["memories"].items()) {
-    const bool is_built =
-        std::any_of(built.memories.begin(), built.memories.end(),
-                    [&](const std::string& b) { return last_component(b) == name + "_memory"; });
-    const std::string absent = is_built ? "" : kNotBuilt;
-    out.push_back({"memories." + name + ".ports", {name + "_memory"}, absent});
-    // Latency is no throughput: doubling it costs time whether or not the memory binds.
-    out.push_back({"memories." + name + ".latency",
-                   {},
-                   is_built
-                       ? "timing, not hardware (the same macros; more latency buys no throughput)"
-                       : absent});
-    if (m.contains("banks"))
-      out.push_back({"memories." + name + ".banks", {name + "_memory"}, absent});
+    const std::string section = "memories." + name;
+    bool is_built = false;
+    for (const Resource& r : built.tunables) {
+      if (r.key.rfind(section + ".", 0) != 0) continue;
+      out.push_back(r);
+      is_built = true;
+    }
+    if (is_built) continue;
+    out.push_back({section + ".ports", {name + "_memory"}, kNotBuilt});
+    out.push_back({section + ".latency", {}, kNotBuilt});
+    if (m.contains("banks")) out.push_back({section + ".banks", {name + "_memory"}, kNotBuilt});
   }
-  out.push_back({"neighbor_search.lanes", {"ns_lookup", "ns_steer"}, ""});
-  out.push_back({"neighbor_search.distance_units", {"ns_distance"}, ""});
-  out.push_back({"collision_check.units",
-                 {"cc_kinematics", "cc_cells", "cc_collector", "cc_box_test", "sat"},
-                 ""});
-  out.push_back({"collision_check.sat_units", {"sat"}, ""});
-  if (arch["collision_check"]["variant"] == "grid")
-    out.push_back({"collision_check.cell_lanes", {"cc_cells"}, ""});
-  // Box testers exist in the mbr_tree variant and in the grid's with the AABB test only.
-  if (arch["collision_check"]["variant"] == "mbr_tree" ||
-      (arch["collision_check"]["variant"] == "grid" &&
-       config["planner"]["obstacle_grid"]["aabb_test"] == true))
-    out.push_back({"collision_check.box_testers", {"cc_box_test"}, ""});
-  out.push_back({"tree_refinement.cost_units", {"tr_refine"}, ""});
+  for (const Resource& r : built.tunables)
+    if (r.key.rfind("memories.", 0) != 0) out.push_back(r);
   for (const auto& [name, depth] : arch["fifos"].items())
     out.push_back({"fifos." + name, {}, fifo_built(name, built.fifos) ? "" : kNotBuilt});
   return out;

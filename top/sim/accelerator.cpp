@@ -32,12 +32,41 @@ Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
   engine_ = grid.make("grid_search_engine", ctx_);
   collision_ = collision.make("collision_check", ctx_);
   refinement_ = refinement.make("tree_refinement", ctx_);
-  parts_info_ = {
-      {"sampling", "sampling", sampling.name, sampling_->inventory(), {}, {}},
-      {"neighbor_search", "neighbor_search", search.name, search_->inventory(), {}, {}},
-      {"grid_search_engine", "grid_engine", grid.name, engine_->inventory(), {}, {}},
-      {"collision_check", "collision_check", collision.name, collision_->inventory(), {}, {}},
-      {"tree_refinement", "tree_refinement", refinement.name, refinement_->inventory(), {}, {}}};
+  parts_info_ = {{"sampling",
+                  "sampling",
+                  sampling.name,
+                  sampling_->inventory(),
+                  {},
+                  {},
+                  sampling_->tunables()},
+                 {"neighbor_search",
+                  "neighbor_search",
+                  search.name,
+                  search_->inventory(),
+                  {},
+                  {},
+                  search_->tunables()},
+                 {"grid_search_engine",
+                  "grid_engine",
+                  grid.name,
+                  engine_->inventory(),
+                  {},
+                  {},
+                  engine_->tunables()},
+                 {"collision_check",
+                  "collision_check",
+                  collision.name,
+                  collision_->inventory(),
+                  {},
+                  {},
+                  collision_->tunables()},
+                 {"tree_refinement",
+                  "tree_refinement",
+                  refinement.name,
+                  refinement_->inventory(),
+                  {},
+                  {},
+                  refinement_->tunables()}};
   build_channels();
   build_memories();
   for (const PartInfo& p : parts_info_) add_to_design(design_, p.inventory);
@@ -128,7 +157,8 @@ void Accelerator::build_memories() {
     const auto it = memories_.find(name);
     if (it == memories_.end()) continue;
     built_memories_.push_back(it->second.get());
-    parts_info_.push_back({name, "memory", "", it->second->inventory(), {}, {}});
+    parts_info_.push_back(
+        {name, "memory", "", it->second->inventory(), {}, {}, it->second->tunables()});
   }
 }
 

@@ -47,8 +47,9 @@ struct PartInfo {
   std::string family;   // sampling, ..., or "memory"
   std::string variant;  // the variant built (memories: empty)
   ModuleDesign inventory;
-  std::vector<std::string> memories;  // the memories its links are bound to, in link order
-  std::vector<std::string> services;  // the modules whose service ports it calls (the engine)
+  std::vector<std::string> memories;      // the memories its links are bound to, in link order
+  std::vector<std::string> services;      // the modules whose service ports it calls (the engine)
+  std::vector<TunableResource> tunables;  // what bench-resources halves and doubles
 };
 
 // A channel of the top level: who writes it, who reads it.

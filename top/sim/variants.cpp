@@ -2,36 +2,67 @@
 
 #include <stdexcept>
 
+#include "models/planning/kernel_twins.h"
 #include "models/util/input_error.h"
 
 namespace scalempa {
 
-#define SCALEMPA_VARIANT(family, name, factory, technique) \
-  decltype(VariantRegistry::family)::Made factory(const char*, BuildContext&);
+// Each line's factory, and a traits function its variant's file may define (a line whose traits
+// are more than a few helpers names it: SCALEMPA_VARIANT(f, n, make_n, f_n_traits())); a
+// declaration no line uses is harmless.
+#define SCALEMPA_VARIANT(family, name, factory, traits)                        \
+  decltype(VariantRegistry::family)::Made factory(const char*, BuildContext&); \
+  VariantTraits family##_##name##_traits();
 #include "top/sim/variant_list.h"
 #undef SCALEMPA_VARIANT
 
+VariantKeys VariantTraits::section() const {
+  VariantKeys all = index.declared;
+  all.add(filter.declared);
+  all.add(own_keys);
+  return all;
+}
+
+VariantTraits index_twin(const std::string& builtin) {
+  return index_twin(builtin_index_twin(builtin)).with_technique(builtin == "grid");
+}
+
+VariantTraits index_twin(NeighborIndexTwin twin) {
+  VariantTraits t;
+  t.index = std::move(twin);
+  return t;
+}
+
+VariantTraits filter_twin(const std::string& builtin) {
+  return filter_twin(builtin_filter_twin(builtin)).with_technique(builtin == "grid");
+}
+
+VariantTraits filter_twin(CollisionFilterTwin twin) {
+  VariantTraits t;
+  t.filter = std::move(twin);
+  return t;
+}
+
 template <class FamilyIf>
 void VariantFamily<FamilyIf>::add(const std::string& name, VariantFactory<FamilyIf> make,
-                                  bool technique) {
+                                  VariantTraits traits) {
   for (const Entry& e : entries_) {
     if (e.name == name) throw std::logic_error(family_ + " variant '" + name + "' added twice");
   }
-  entries_.push_back({name, std::move(make), technique});
+  if (traits.index.make && family_ != "neighbor_search")
+    throw std::logic_error(family_ + " variant '" + name + "': only Neighbor Search has an index");
+  if (traits.filter.make && family_ != "collision_check")
+    throw std::logic_error(family_ + " variant '" + name + "': only Collision Check has a filter");
+  (void)traits.section();  // a key its twin and its own list both declare throws here
+  entries_.push_back({name, std::move(make), std::move(traits)});
 }
 
 template <class FamilyIf>
-void VariantFamily<FamilyIf>::add(const std::string& name, VariantFactory<FamilyIf> make,
-                                  NeighborIndexKind index) {
-  add(name, std::move(make), has_grid_technique(index));
-  entries_.back().index = index;
-}
-
-template <class FamilyIf>
-void VariantFamily<FamilyIf>::add(const std::string& name, VariantFactory<FamilyIf> make,
-                                  CollisionFilterKind filter) {
-  add(name, std::move(make), has_grid_technique(filter));
-  entries_.back().filter = filter;
+void VariantFamily<FamilyIf>::declare_keys(VariantSections& sections) const {
+  for (const Entry& e : entries_) {
+    VariantKeys keys = e.traits.section();
+    if (!keys.empty()) sections.declare(e.name, std::move(keys));
+  }
 }
 
 template <class FamilyIf>
@@ -49,7 +80,7 @@ const typename VariantFamily<FamilyIf>::Entry& VariantFamily<FamilyIf>::find(
 template <class FamilyIf>
 std::string VariantFamily<FamilyIf>::first_with(bool technique) const {
   for (const Entry& e : entries_) {
-    if (e.technique == technique) return e.name;
+    if (e.traits.technique == technique) return e.name;
   }
   return {};
 }
@@ -88,18 +119,26 @@ std::vector<std::string> VariantRegistry::names(const std::string& family) const
 }
 
 bool VariantRegistry::has_technique(const std::string& family, const std::string& name) const {
-  return with_family(*this, family, [&](const auto& f) { return f.find(name).technique; });
+  return with_family(*this, family, [&](const auto& f) { return f.find(name).traits.technique; });
 }
 
 std::string VariantRegistry::grid_engine_for(const ArchitectureConfig& arch) const {
   if (!arch.grid_engine.variant.empty()) return arch.grid_engine.variant;
-  const bool grid = neighbor_search.find(arch.neighbor_search.variant).technique;
+  const bool grid = neighbor_search.find(arch.neighbor_search.variant).traits.technique;
   return grid_engine.first_with(grid);
+}
+
+void VariantRegistry::declare_keys(ArchitectureConfig& arch) const {
+  sampling.declare_keys(arch.sampling.variant_keys);
+  neighbor_search.declare_keys(arch.neighbor_search.variant_keys);
+  grid_engine.declare_keys(arch.grid_engine.variant_keys);
+  collision_check.declare_keys(arch.collision_check.variant_keys);
+  tree_refinement.declare_keys(arch.tree_refinement.variant_keys);
 }
 
 VariantRegistry builtin_variants() {
   VariantRegistry r;
-#define SCALEMPA_VARIANT(family, name, factory, technique) r.family.add(#name, &factory, technique);
+#define SCALEMPA_VARIANT(family, name, factory, traits) r.family.add(#name, &factory, traits);
 #include "top/sim/variant_list.h"
 #undef SCALEMPA_VARIANT
   return r;

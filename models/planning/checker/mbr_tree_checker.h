@@ -9,10 +9,12 @@ namespace scalempa {
 
 class MbrTreeChecker : public CollisionChecker {
  public:
-  MbrTreeChecker(const Robot& robot, const std::vector<Obb>& obstacles, const PlannerConfig& config)
+  // `fanout`: entries per node (architecture.collision_check.mbr_tree.fanout).
+  MbrTreeChecker(const Robot& robot, const std::vector<Obb>& obstacles, const PlannerConfig& config,
+                 int fanout)
       : CollisionChecker(robot, obstacles, config.resolution(), config.swept_margin,
                          config.datapath),
-        tree_(obstacles, config.obstacle_mbr_fanout) {}
+        tree_(obstacles, fanout) {}
 
   // What a query counts in the stats: its box tests and the records it read. The timed module
   // counts its queries with this too.
