@@ -138,7 +138,7 @@ TEST(MbrTreeChecker, AnswersAsBruteForceWithFewerSatCandidates) {
   std::vector<Obb> obstacles = random_obstacles(25, 5, 1.2, 0.12);
   for (Obb& o : obstacles) o.center -= Vec3(0.6, 0.6, 0.2);
   PlannerConfig config;
-  MbrTreeChecker mbr(robot, obstacles, config);
+  MbrTreeChecker mbr(robot, obstacles, config, /*fanout=*/8);
   BruteForceChecker brute(robot, obstacles, config.resolution(), config.swept_margin);
   Rng rng(9);
   PlanStats ms, bs;
@@ -164,7 +164,7 @@ TEST(GridCheckerAabbTest, AnswersAsWithoutItWithFewerSatTests) {
   plain.obstacle_grid.aabb_test = false;
   tested.obstacle_grid.aabb_test = true;
   GridChecker a(robot, obstacles, plain), b(robot, obstacles, tested);
-  MbrTreeChecker mbr(robot, obstacles, plain);
+  MbrTreeChecker mbr(robot, obstacles, plain, /*fanout=*/8);
   Rng rng(21);
   PlanStats as, bs, ms;
   std::int64_t free_b = 0, free_m = 0;  // SAT tests at free configurations, where all are made

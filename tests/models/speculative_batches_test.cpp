@@ -9,6 +9,7 @@
 
 #include "grid_planner_bench.h"
 #include "models/planning/index/brute_force_index.h"
+#include "models/planning/kernel_twins.h"
 #include "multires_grid_test_util.h"
 
 namespace scalempa {
@@ -109,10 +110,10 @@ TEST(SpeculativeBatches, DepthChangesThePlanReproducibly) {
 // same batches (a first solution would stop D = 1 a batch earlier: see rrt_kernel.h).
 TEST(SpeculativeBatches, ReexecutionWithExactSearchPlansTheBarrierPlan) {
   const grid_planner_test::Bench& b = grid_planner_test::setup("drone");
-  for (NeighborIndexKind kind : {NeighborIndexKind::kBrute, NeighborIndexKind::kMbrTree}) {
+  for (const char* index : {"brute", "mbr_tree"}) {
     for (int n : {1, 2}) {
       PlannerConfig c = b.config;
-      c.features.neighbor_index = kind;
+      c.features.neighbor_index = builtin_index_twin(index);
       c.samples_per_batch = n;
       c.max_iterations = 500;
       c.refine_iterations = 1000000;

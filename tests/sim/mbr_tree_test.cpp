@@ -25,7 +25,7 @@ TEST_P(MbrTreeEquivalenceTest, SimulatedPlanEqualsSoftwarePlan) {
   const RunConfig config = load_config(robot, overrides, 3);
   // The variant decides the planner's index: T2 off, the MBR-tree.
   EXPECT_FALSE(config.planner.features.grid_neighbor_search);
-  EXPECT_EQ(config.planner.features.index(), NeighborIndexKind::kMbrTree);
+  EXPECT_EQ(config.planner.features.index().name, "mbr_tree");
   const Workload workload = make_workload(config);
   const std::vector<PlanResult> sw = expect_sim_plans_as_software(config, workload);
   int solved = 0;
@@ -60,7 +60,8 @@ constexpr int kLeafWords = (24 + 8 * (16 + 7 * 16) + 175) / 176;
 // another, each followed by its entries' evaluation; near reads depth by depth.
 std::int64_t traversal_cycles(const ArchitectureConfig& a, int dof,
                               const std::vector<MbrTreeIndex::Read>& reads, bool nearest) {
-  const int m = a.neighbor_search.mbr_bound_multipliers;
+  const int m = static_cast<int>(
+      a.neighbor_search.variant_keys.of("mbr_tree").integer_value("bound_multipliers"));
   std::int64_t cycles = 0;
   std::size_t i = 0;
   while (i < reads.size()) {
@@ -99,7 +100,10 @@ Timed time_lookups(int latency) {
   auto& jobs = bench.jobs;
   auto& extensions = bench.extensions;
   // The same MBR-tree in software: the same nodes in the same order.
-  MbrTreeIndex index(h.task.kernel.tree(), h.config.architecture.neighbor_search.mbr_fanout);
+  MbrTreeIndex index(
+      h.task.kernel.tree(),
+      static_cast<int>(h.config.architecture.neighbor_search.variant_keys.of("mbr_tree")
+                           .integer_value("fanout")));
   PlanStats unused;
   for (int id = 0; id < view.visible; ++id) index.insert(id, unused);
   const ArchitectureConfig& a = h.config.architecture;

@@ -37,16 +37,16 @@ TEST_P(PriorDesignTest, SimulatedPlanEqualsSoftwarePlanAndPathsRecheckFree) {
   const ArchitectureConfig& a = config.architecture;
   if (what == "moped") {
     EXPECT_EQ(a.neighbor_search.variant, "mbr_tree");
-    EXPECT_EQ(config.planner.features.index(), NeighborIndexKind::kMbrTree);
+    EXPECT_EQ(config.planner.features.index().name, "mbr_tree");
     EXPECT_EQ(config.planner.samples_per_batch, 1);
   }
   if (what == "racod") {
-    EXPECT_EQ(config.planner.features.index(), NeighborIndexKind::kBrute);
-    EXPECT_EQ(config.planner.features.filter(), CollisionFilterKind::kBrute);
+    EXPECT_EQ(config.planner.features.index().name, "brute");
+    EXPECT_EQ(config.planner.features.filter().name, "brute");
     EXPECT_EQ(a.collision_check.units, 8);
   }
   if (what == "mbr_tree_cc" || what == "moped") {
-    EXPECT_EQ(config.planner.features.filter(), CollisionFilterKind::kMbrTree);
+    EXPECT_EQ(config.planner.features.filter().name, "mbr_tree");
     EXPECT_FALSE(config.planner.features.grid_collision_check);
   }
   const Workload workload = make_workload(config);
@@ -96,7 +96,7 @@ TEST_F(SimTest, MbrTreeCollisionCheckTimeFollowsItsMemoryAndTesters) {
   EXPECT_GT(cycles("architecture.collision_check.box_testers", "1"), base);
   // Wider records (fan-out 16: 8 OBB-memory words instead of 4) with a shallower tree: time
   // moves, the plan does not (the equivalence test above holds at any fan-out).
-  EXPECT_NE(cycles("architecture.collision_check.mbr_fanout", "16"), base);
+  EXPECT_NE(cycles("architecture.collision_check.mbr_tree.fanout", "16"), base);
 }
 
 // The grid's AABB test: one box tester instead of two never makes a run faster. On the

@@ -49,10 +49,7 @@ void expect_every_resource_costs(const std::string& robot, const Overrides& base
     fresh_context();
     d = describe_design(base_config, workload);
   }
-  BuiltParts built;
-  for (const MemoryStats& m : d.memories) built.memories.push_back(m.name);
-  for (const FifoStats& f : d.fifos) built.fifos.push_back(f.name);
-  const std::vector<Resource> list = resources(resolved, built);
+  const std::vector<Resource> list = resources(resolved, built_parts(d));
   ASSERT_GT(list.size(), 10u);
   const AreaResult base = d.area;
   for (const Resource& r : list) {

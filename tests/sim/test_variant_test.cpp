@@ -69,7 +69,7 @@ std::unique_ptr<SamplingIf> make_scalar_sampling(const char* name, BuildContext&
 
 VariantRegistry with_scalar_sampling() {
   VariantRegistry r = builtin_variants();
-  r.sampling.add("scalar", &make_scalar_sampling, /*technique=*/true);
+  r.sampling.add("scalar", &make_scalar_sampling, technique(true));
   return r;
 }
 
@@ -151,7 +151,8 @@ TEST_F(SimTest, VariantDefinedInATestIsUnknownToTheBuiltinRegistry) {
         << e.what();
   }
   VariantRegistry variants = with_scalar_sampling();
-  EXPECT_THROW(variants.sampling.add("scalar", &make_scalar_sampling, true), std::logic_error);
+  EXPECT_THROW(variants.sampling.add("scalar", &make_scalar_sampling, technique(true)),
+               std::logic_error);
   // Adding to the copy left the built-in registry as it was.
   for (const std::string& n : builtin_variants().names("sampling")) EXPECT_NE(n, "scalar");
 }
