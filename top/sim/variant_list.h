@@ -26,8 +26,9 @@ SCALEMPA_VARIANT(sampling, rng, make_rng_sampling, technique(false))
 SCALEMPA_VARIANT(neighbor_search, grid, make_grid_neighbor_search, index_twin("grid"))
 SCALEMPA_VARIANT(neighbor_search, brute, make_brute_neighbor_search, index_twin("brute"))
 SCALEMPA_VARIANT(neighbor_search, mbr_tree, make_mbr_tree_neighbor_search,
-                 index_twin("mbr_tree").keys(VariantKeys().integer(
-                     "bound_multipliers", 8, between(1, 512), "multipliers of a lane's bound unit")))
+                 index_twin("mbr_tree")
+                     .keys(VariantKeys().integer("bound_multipliers", 8, between(1, 512),
+                                                 "multipliers of a lane's bound unit")))
 SCALEMPA_VARIANT(grid_engine, multires, make_multires_grid_engine, technique(true))
 SCALEMPA_VARIANT(grid_engine, none, make_no_grid_engine, technique(false))
 SCALEMPA_VARIANT(collision_check, grid, make_grid_collision_check, filter_twin("grid"))
