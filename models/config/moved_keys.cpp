@@ -26,6 +26,16 @@ constexpr Move kMoves[] = {
     // The box testers serve the grid variant's AABB stage too, no longer the mbr_tree's alone.
     {"architecture.collision_check.mbr_box_testers", "architecture.collision_check.box_testers",
      Moved::kKey},
+    // December 2026: keys only one variant reads moved into its own section
+    // (architecture.<family>.<variant>, models/config/variant_keys.h).
+    {"architecture.neighbor_search.mbr_fanout", "architecture.neighbor_search.mbr_tree.fanout",
+     Moved::kKey},
+    {"architecture.neighbor_search.mbr_bound_multipliers",
+     "architecture.neighbor_search.mbr_tree.bound_multipliers", Moved::kKey},
+    {"architecture.neighbor_search.mbr_nn_leaves",
+     "architecture.neighbor_search.mbr_tree.nn_leaves", Moved::kKey},
+    {"architecture.collision_check.mbr_fanout", "architecture.collision_check.mbr_tree.fanout",
+     Moved::kKey},
 };
 
 bool is_size_key(const std::string& k) {
