@@ -96,27 +96,29 @@ class GridCollisionCheck : public CollisionCheckModule {
   ModuleDesign inventory() const override {
     ModuleDesign m = CollisionCheckModule::inventory();
     m.note += ", obstacle-cell generation, collector";
-    const std::int64_t U = ctx_.arch.collision_check.units;
+    const std::int64_t units = ctx_.arch.collision_check.units;
     // Obstacle-cell generation: a link OBB's AABB (9 multipliers, 12 adders), each cell's address
     // (6 multipliers, 5 adders), the cell range registers; the collector (1 comparator) and its
     // seen-bitmap (one bit per OBB memory entry).
     // With cell_lanes, the address datapath and the cell tester are replicated per lane.
     const std::int64_t lanes = ctx_.arch.collision_check.cell_lanes;
-    m.parts.push_back({"cell-generation multipliers", Primitive::kMultiplier, U * (9 + 6 * lanes)});
-    m.parts.push_back({"cell-generation adders", Primitive::kAdder, U * (12 + 5 * lanes)});
-    m.parts.push_back({"cell-range registers", Primitive::kRegisterBit, U * 2 * 3 * kCoordBits});
+    m.parts.push_back(
+        {"cell-generation multipliers", Primitive::kMultiplier, units * (9 + 6 * lanes)});
+    m.parts.push_back({"cell-generation adders", Primitive::kAdder, units * (12 + 5 * lanes)});
+    m.parts.push_back(
+        {"cell-range registers", Primitive::kRegisterBit, units * 2 * 3 * kCoordBits});
     if (obb_cell_test_) {  // the cell tester: a cell per lane per cycle against three axes
-      m.parts.push_back({"cell-test multipliers", Primitive::kMultiplier, U * 9 * lanes});
-      m.parts.push_back({"cell-test adders", Primitive::kAdder, U * 12 * lanes});
-      m.parts.push_back({"cell-test comparators", Primitive::kComparator, U * 3 * lanes});
+      m.parts.push_back({"cell-test multipliers", Primitive::kMultiplier, units * 9 * lanes});
+      m.parts.push_back({"cell-test adders", Primitive::kAdder, units * 12 * lanes});
+      m.parts.push_back({"cell-test comparators", Primitive::kComparator, units * 3 * lanes});
     }
     if (aabb_test_) {  // the box testers after the OBB load
       m.parts.push_back({"AABB-test comparators", Primitive::kComparator,
-                         U * 6 * ctx_.arch.collision_check.box_testers});
+                         units * 6 * ctx_.arch.collision_check.box_testers});
     }
-    m.parts.push_back({"collector comparators", Primitive::kComparator, U});
+    m.parts.push_back({"collector comparators", Primitive::kComparator, units});
     m.parts.push_back({"collector seen bits", Primitive::kRegisterBit,
-                       U * ctx_.arch.memories.obstacle_obb.entries});
+                       units * ctx_.arch.memories.obstacle_obb.entries});
     // The stage buffers: a point and a link's cell range (two 3D corners) towards address
     // collection; a point and one Grid Memory entry's IDs towards the collector.
     const auto& f = ctx_.arch.fifos;
@@ -164,12 +166,12 @@ class GridCollisionCheck : public CollisionCheckModule {
   };
 
   void cell_stage(int unit) {
-    Stages& S = stages_[static_cast<std::size_t>(unit)];
+    Stages& st = stages_[static_cast<std::size_t>(unit)];
     for (;;) {
       GridPoint g;
-      if (!S.spare.empty()) {
-        g = std::move(S.spare.back());
-        S.spare.pop_back();
+      if (!st.spare.empty()) {
+        g = std::move(st.spare.back());
+        st.spare.pop_back();
       }
       g.point = gather_input(unit)->read();
       const std::int64_t t0 = ctx_.clock.now();
@@ -185,63 +187,63 @@ class GridCollisionCheck : public CollisionCheckModule {
       actions_.count(cell_, cells);
       if (obb_cell_test_) actions_.count(cell_test_, examined);
       const auto& cc = ctx_.arch.collision_check;
-      S.cells->work(ctx_.clock, ceil_div(examined * cc.cell_latency, cc.cell_lanes));
-      ctx_.trace.record("collision_check", S.cells_trace, "obstacle cells", t0, ctx_.clock.now());
-      S.to_collect->write(std::move(g));
+      st.cells->work(ctx_.clock, ceil_div(examined * cc.cell_latency, cc.cell_lanes));
+      ctx_.trace.record("collision_check", st.cells_trace, "obstacle cells", t0, ctx_.clock.now());
+      st.to_collect->write(std::move(g));
     }
   }
 
   void collect_stage(int unit) {
-    Stages& S = stages_[static_cast<std::size_t>(unit)];
+    Stages& st = stages_[static_cast<std::size_t>(unit)];
     for (;;) {
-      GridPoint g = S.to_collect->read();
+      GridPoint g = st.to_collect->read();
       const std::int64_t t0 = ctx_.clock.now();
       const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
       TaskContext& t = task();
       g.ids.resize(g.cells.size());
       for (auto& ids : g.ids) ids.clear();
-      S.chains.clear();
+      st.chains.clear();
       for (std::size_t l = 0; l < g.cells.size(); ++l) {
         for (const CellKey& c : g.cells[l]) {
           // read() appends this cell's IDs after the earlier cells' ones.
           const CellAccess a = grid.read(c, g.ids[l]);
           t.stats.obstacle_probe_depth.add(a.cost.probes);
           t.stats.linked_hops += a.cost.hops;
-          S.chains.begin_chain();
-          S.chains.step(kGridGroup, a.cost.probes);
-          S.chains.step(kLinkedGroup, a.cost.hops);
+          st.chains.begin_chain();
+          st.chains.step(kGridGroup, a.cost.probes);
+          st.chains.step(kLinkedGroup, a.cost.hops);
         }
       }
-      grid_memory.access_chains(ctx_.clock, S.chains);
-      ctx_.trace.record("collision_check", S.collect_trace, "obstacle addresses", t0,
+      grid_memory.access_chains(ctx_.clock, st.chains);
+      ctx_.trace.record("collision_check", st.collect_trace, "obstacle addresses", t0,
                         ctx_.clock.now());
-      S.to_collector->write(std::move(g));
+      st.to_collector->write(std::move(g));
     }
   }
 
   void collector_stage(int unit) {
-    Stages& S = stages_[static_cast<std::size_t>(unit)];
+    Stages& st = stages_[static_cast<std::size_t>(unit)];
     for (;;) {
-      GridPoint g = S.to_collector->read();
+      GridPoint g = st.to_collector->read();
       const std::int64_t t0 = ctx_.clock.now();
       Point& p = g.point;
       reset_candidates(p);
       std::int64_t collected = 0;
       for (std::size_t l = 0; l < g.ids.size(); ++l) {
-        ++S.stamp;
+        ++st.stamp;
         for (std::uint32_t id : g.ids[l]) {
-          if (S.seen[id] == S.stamp) continue;
-          S.seen[id] = S.stamp;
+          if (st.seen[id] == st.stamp) continue;
+          st.seen[id] = st.stamp;
           p.candidates[l].push_back(static_cast<int>(id));
         }
         collected += static_cast<std::int64_t>(g.ids[l].size());
       }
       actions_.count(collected_, collected);
-      S.collector->work(ctx_.clock, collected);  // one ID compared per cycle
-      ctx_.trace.record("collision_check", S.collector_trace, "obstacle collector", t0,
+      st.collector->work(ctx_.clock, collected);  // one ID compared per cycle
+      ctx_.trace.record("collision_check", st.collector_trace, "obstacle collector", t0,
                         ctx_.clock.now());
       gather_output(unit)->write(std::move(p));
-      S.spare.push_back(std::move(g));  // its cell and ID lists serve a later point
+      st.spare.push_back(std::move(g));  // its cell and ID lists serve a later point
     }
   }
 

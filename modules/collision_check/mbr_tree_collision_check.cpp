@@ -1,4 +1,4 @@
-// Collision check through a MOPED-like obstacle MBR-tree (issue 12; MOPED, HPCA 2024: MBR-trees
+// Collision check through a MOPED-like obstacle MBR-tree (MOPED, HPCA 2024: MBR-trees
 // for collision checking, a cheap bounding-volume test before SAT). What is planned is the shared
 // kernel's: MbrTreeChecker (models/planning/checker/mbr_tree_checker.h), which the software
 // planner builds for this variant (top/sim/variant_list.h), so `run` plans what `plan` does and
@@ -65,17 +65,17 @@ class MbrTreeCollisionCheck : public CollisionCheckModule {
   ModuleDesign inventory() const override {
     ModuleDesign m = CollisionCheckModule::inventory();
     m.note += ", obstacle MBR-tree traversal, box testers";
-    const std::int64_t U = ctx_.arch.collision_check.units;
+    const std::int64_t units = ctx_.arch.collision_check.units;
     // Per unit: the link AABB datapath (9 multipliers, 12 adders), the box tester (6 comparators
     // per entry tester), a record register and the level's next-record list (a fanout^2 of IDs
     // at most: two levels' worth). Ours: MOPED gives no breakdown.
-    m.parts.push_back({"link-AABB multipliers", Primitive::kMultiplier, U * 9});
-    m.parts.push_back({"link-AABB adders", Primitive::kAdder, U * 12});
-    m.parts.push_back({"box-test comparators", Primitive::kComparator, U * 6 * testers_});
+    m.parts.push_back({"link-AABB multipliers", Primitive::kMultiplier, units * 9});
+    m.parts.push_back({"link-AABB adders", Primitive::kAdder, units * 12});
+    m.parts.push_back({"box-test comparators", Primitive::kComparator, units * 6 * testers_});
     m.parts.push_back({"mbr record registers", Primitive::kRegisterBit,
-                       U * static_cast<std::int64_t>(record_words_) * obb_bits(ctx_.arch)});
+                       units * static_cast<std::int64_t>(record_words_) * obb_bits(ctx_.arch)});
     m.parts.push_back({"mbr level lists", Primitive::kFifoBit,
-                       U * static_cast<std::int64_t>(fanout_) * fanout_ * kIdBits});
+                       units * static_cast<std::int64_t>(fanout_) * fanout_ * kIdBits});
     const std::int64_t records =
         ObstacleMbrTree::max_nodes(ctx_.arch.memories.obstacle_obb.entries, fanout_);
     m.banks.push_back({"obstacle_obb_memory", "obstacle_mbr_nodes", records * record_words_,

@@ -1,5 +1,5 @@
 #define SC_INCLUDE_DYNAMIC_PROCESSES
-// Neighbor Search over a MOPED-like MBR-tree (issue 12; MOPED, HPCA 2024). What is planned is
+// Neighbor Search over a MOPED-like MBR-tree (MOPED, HPCA 2024). What is planned is
 // the shared kernel's MbrTreeIndex (models/planning/index/mbr_tree_index.h: exact nearest by
 // best-first branch and bound, exact radius search, both over the batch's view), which the
 // software planner builds for this variant too (top/sim/variant_list.h), so `run` plans what
@@ -57,13 +57,14 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
         fanout_(static_cast<int>(keys_.integer_value("fanout"))),
         multipliers_(static_cast<int>(keys_.integer_value("bound_multipliers"))),
         dof_(ctx.robot.dof()) {
-    const int D = ctx.arch.max_dof;
+    const int built_dof = ctx.arch.max_dof;
     const int W = word_bits(ctx.arch);
     const int tree_word = ExplorationTreeMemory::node_bits(ctx.arch);
     const int header = kIdBits + 8;  // parent pointer, entry count and leaf flag
     internal_words_ =
-        static_cast<int>(ceil_div(header + fanout_ * (kIdBits + 2 * D * W), tree_word));
-    leaf_words_ = static_cast<int>(ceil_div(header + fanout_ * (kIdBits + D * W), tree_word));
+        static_cast<int>(ceil_div(header + fanout_ * (kIdBits + 2 * built_dof * W), tree_word));
+    leaf_words_ =
+        static_cast<int>(ceil_div(header + fanout_ * (kIdBits + built_dof * W), tree_word));
     word_bits_ = tree_word;
     insert_unit_ = ctx.unit("ns.mbr_insert", "ns_mbr_insert");
     const double d = dof_;
