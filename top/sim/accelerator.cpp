@@ -216,7 +216,8 @@ RunActivity Accelerator::activity_so_far() const {
       a.banks.push_back({module, b.name, b.reads, b.writes});
   }
   for (const PortedMemory* m : built_memories_)
-    for (const BankStats& b : m->port_groups()) a.banks.push_back({m->name(), b.name, b.reads, b.writes});
+    for (const BankStats& b : m->port_groups())
+      a.banks.push_back({m->name(), b.name, b.reads, b.writes});
   for (const FifoProbe* f : ctx_.fifos()) {
     const FifoStats s = f->stats();
     a.fifos.push_back({s.name, s.writes, s.reads});
