@@ -205,8 +205,6 @@ struct CollisionCheckConfig {
   int sat_multipliers = 78;  // per SAT unit: a test takes ceil(multiplies / m) cycles + pipeline
   int sat_pipeline = 4;
   int fk_multipliers = 48;  // per unit, for the robot's forward kinematics
-  int cell_latency = 1;     // obstacle-cell generation, cycles per cell
-  int cell_lanes = 1;       // cells the generator (and its cell tester) examines at once
   // The SAT datapath's formulation: "paper" counts 459 multiplies and 315 additions per OBB-OBB
   // test (Sec. III-A), "ericson" the 117 and 96 of models/geometry/sat.h. It sets the cycles per
   // test, the SAT adders and comparators per multiplier, and the energy of a test.
@@ -230,9 +228,6 @@ struct CollisionCheckConfig {
     v.integer("sat_multipliers", sat_multipliers, between(1, 1024), "multipliers per SAT unit");
     v.integer("sat_pipeline", sat_pipeline, between(0, 64), "SAT pipeline depth");
     v.integer("fk_multipliers", fk_multipliers, between(1, 1024), "forward-kinematics multipliers");
-    v.integer("cell_latency", cell_latency, between(1, 1000), "cycles per obstacle cell");
-    v.integer("cell_lanes", cell_lanes, between(1, 64),
-              "obstacle cells generated and tested at once per unit");
     v.text("sat_formulation", sat_formulation, {"paper", "ericson"},
            "SAT operation counts: paper 459/315, ericson 117/96 multiplies/additions");
     v.integer("box_testers", box_testers, between(1, 512),

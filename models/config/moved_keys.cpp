@@ -36,6 +36,10 @@ constexpr Move kMoves[] = {
      "architecture.neighbor_search.mbr_tree.nn_leaves", Moved::kKey},
     {"architecture.collision_check.mbr_fanout", "architecture.collision_check.mbr_tree.fanout",
      Moved::kKey},
+    {"architecture.collision_check.cell_latency", "architecture.collision_check.grid.cell_latency",
+     Moved::kKey},
+    {"architecture.collision_check.cell_lanes", "architecture.collision_check.grid.cell_lanes",
+     Moved::kKey},
 };
 
 bool is_size_key(const std::string& k) {

@@ -33,6 +33,11 @@ class GridCollisionCheck : public CollisionCheckModule {
   GridCollisionCheck(sc_core::sc_module_name name, BuildContext& ctx)
       : CollisionCheckModule(name, ctx, GatherStages::kVariant),
         grid_memory("grid_memory", "obstacle_hash_grid_memory") {
+    // Its own section (architecture.collision_check.grid), declared on its registration line.
+    const VariantKeys& keys =
+        ctx.arch.collision_check.variant_keys.of(ctx.arch.collision_check.variant);
+    cell_latency_ = keys.integer_value("cell_latency");
+    cell_lanes_ = keys.integer_value("cell_lanes");
     uses(grid_memory);
     // A link OBB's AABB (|R| h: 9 multiplies, 12 additions); a cell's address (quantise and
     // hash: 6 multiplies, 5 additions); an ID through the collector (a compare, a seen bit).
@@ -88,7 +93,7 @@ class GridCollisionCheck : public CollisionCheckModule {
   // The cell generator's lanes, and the box testers with the AABB test only.
   std::vector<TunableResource> tunables() const override {
     std::vector<TunableResource> t = CollisionCheckModule::tunables();
-    t.push_back({"collision_check.cell_lanes", {"cc_cells"}, ""});
+    t.push_back({"collision_check.grid.cell_lanes", {"cc_cells"}, ""});
     if (aabb_test_) t.push_back({"collision_check.box_testers", {"cc_box_test"}, ""});
     return t;
   }
@@ -101,7 +106,7 @@ class GridCollisionCheck : public CollisionCheckModule {
     // (6 multipliers, 5 adders), the cell range registers; the collector (1 comparator) and its
     // seen-bitmap (one bit per OBB memory entry).
     // With cell_lanes, the address datapath and the cell tester are replicated per lane.
-    const std::int64_t lanes = ctx_.arch.collision_check.cell_lanes;
+    const std::int64_t lanes = cell_lanes_;
     m.parts.push_back(
         {"cell-generation multipliers", Primitive::kMultiplier, units * (9 + 6 * lanes)});
     m.parts.push_back({"cell-generation adders", Primitive::kAdder, units * (12 + 5 * lanes)});
@@ -186,8 +191,7 @@ class GridCollisionCheck : public CollisionCheckModule {
       actions_.count(link_aabb_, static_cast<std::int64_t>(g.point.links.size()));
       actions_.count(cell_, cells);
       if (obb_cell_test_) actions_.count(cell_test_, examined);
-      const auto& cc = ctx_.arch.collision_check;
-      st.cells->work(ctx_.clock, ceil_div(examined * cc.cell_latency, cc.cell_lanes));
+      st.cells->work(ctx_.clock, ceil_div(examined * cell_latency_, cell_lanes_));
       ctx_.trace.record("collision_check", st.cells_trace, "obstacle cells", t0, ctx_.clock.now());
       st.to_collect->write(std::move(g));
     }
@@ -262,6 +266,8 @@ class GridCollisionCheck : public CollisionCheckModule {
   std::vector<Stages> stages_;
   std::vector<UnitActivity*> box_units_;
   std::vector<Aabb> obstacle_boxes_;  // the AABBs stored beside the OBBs (aabb_test), per task
+  std::int64_t cell_latency_ = 1;     // cycles per obstacle cell
+  std::int64_t cell_lanes_ = 1;       // cells generated (and tested) at once
   ActionCounter::Id link_aabb_, cell_, cell_test_, collected_, box_test_;
   bool obb_cell_test_ = true;
   bool aabb_test_ = false;

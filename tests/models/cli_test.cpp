@@ -161,13 +161,23 @@ TEST_F(CliTest, CheckConfigPrintsTheResolvedConfig) {
   EXPECT_NE(r.out.find("  goal_bias: 0.2\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("name: viperx300"), std::string::npos);
   EXPECT_EQ(files(), std::set<std::string>{});
-  // The output is itself a config that loads back to the same thing.
-  const std::string again = write("resolved.yaml", r.out);
-  Overrides o;
-  add_override(o, "planner.goal_bias=0.2");
-  EXPECT_EQ(resolved_config_json(load_run_config(again)),
-            resolved_config_json(load_run_config(cfg, o)));
-  EXPECT_EQ(run("check-config resolved.yaml").status, 0);
+  // The output is itself a config that loads back to the same thing: resolved again, it is
+  // the same text (the variants' own sections included, which only the program's checked
+  // loading, with the variant registry, knows).
+  write("resolved.yaml", r.out);
+  const Result again = run("check-config resolved.yaml");
+  ASSERT_EQ(again.status, 0) << again.err;
+  // The comment lines name the sources, which differ; the config does not.
+  const auto body = [](const std::string& out) {
+    std::istringstream in(out);
+    std::string kept, line;
+    while (std::getline(in, line)) {
+      if (line.rfind('#', 0) != 0) kept += line + "\n";
+    }
+    return kept;
+  };
+  EXPECT_EQ(body(again.out), body(r.out));
+  EXPECT_NE(r.out.find("    grid:\n      cell_latency: 1\n"), std::string::npos) << r.out;
 }
 
 TEST_F(CliTest, MissingConfigFile) {

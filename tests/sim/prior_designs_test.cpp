@@ -118,7 +118,7 @@ TEST_F(SimTest, GridCellLanesSpeedTheCellStageWhereItBinds) {
   const SimRunResult a = run_sim(one, w);
   fresh_context();
   const RunConfig two =
-      load_config("viperx300", {{"architecture.collision_check.cell_lanes", "2"}}, 1);
+      load_config("viperx300", {{"architecture.collision_check.grid.cell_lanes", "2"}}, 1);
   const SimRunResult b = run_sim(two, w);
   expect_same_plans(plans_of(a), plans_of(b));
   EXPECT_LT(b.total_cycles, a.total_cycles);

@@ -31,7 +31,12 @@ SCALEMPA_VARIANT(neighbor_search, mbr_tree, make_mbr_tree_neighbor_search,
                                                  "multipliers of a lane's bound unit")))
 SCALEMPA_VARIANT(grid_engine, multires, make_multires_grid_engine, technique(true))
 SCALEMPA_VARIANT(grid_engine, none, make_no_grid_engine, technique(false))
-SCALEMPA_VARIANT(collision_check, grid, make_grid_collision_check, filter_twin("grid"))
+SCALEMPA_VARIANT(collision_check, grid, make_grid_collision_check,
+                 filter_twin("grid").keys(
+                     VariantKeys()
+                         .integer("cell_latency", 1, between(1, 1000), "cycles per obstacle cell")
+                         .integer("cell_lanes", 1, between(1, 64),
+                                  "obstacle cells generated and tested at once per unit")))
 SCALEMPA_VARIANT(collision_check, brute, make_brute_collision_check, filter_twin("brute"))
 SCALEMPA_VARIANT(collision_check, mbr_tree, make_mbr_tree_collision_check, filter_twin("mbr_tree"))
 SCALEMPA_VARIANT(tree_refinement, speculative, make_speculative_tree_refinement, technique(true))
