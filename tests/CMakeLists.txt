@@ -18,7 +18,7 @@ target_compile_definitions(model_tests PRIVATE
 include(GoogleTest)
 
 # ctest label `sanitize`: the fast part of the suite that .ci/run runs under AddressSanitizer and
-# UBSan (scripts/setup.sh test --sanitize -L sanitize): 490 of the 591 tests in December 2026. Each
+# UBSan (scripts/setup.sh test --sanitize -L sanitize): 520 of the 631 tests in December 2026. Each
 # binary is discovered twice, with a GoogleTest filter and with its complement, so every test is
 # discovered exactly once and a new or renamed test lands in the unlabelled part. Left out: the
 # arm (viperx300, rozum, baxter) grid-planner path tests, OMPL's refined drone run, the 1,002-point
@@ -26,11 +26,12 @@ include(GoogleTest)
 # 30 s limit, which a sanitized build can pass), the full-disk runs whose outputs fail after the
 # simulation (an exception thrown after SystemC has switched stacks: Debian's SystemC has no
 # AddressSanitizer fiber annotations, so ASan warns "ignoring requested __asan_handle_no_return"
-# and reports false stack errors, google/sanitizers#189), the slow SystemC timing studies and the
-# arm equivalence tests except rozum_default. TEST_FILTER needs CMake 3.22 (Debian 12 has 3.25);
-# with an older CMake nothing is labelled.
+# and reports false stack errors, google/sanitizers#189), the trace window found empty only after
+# the simulation (its error is thrown there too; sanitized, the run passed its 120 s limit), the
+# slow SystemC timing studies and the arm equivalence tests except rozum_default. TEST_FILTER
+# needs CMake 3.22 (Debian 12 has 3.25); with an older CMake nothing is labelled.
 set(SANITIZE_MODEL_EXCLUDED
-  "Robots/GridPlannerPaths.*/viperx300:Robots/GridPlannerPaths.*/rozum:Robots/GridPlannerPaths.*/baxter:Refine/DronePlanningRuns.*/1:SweepCluster.SlurmArraysAreSplitAtMaxArraySize:SweepCluster.GnuParallelRunsTheJobListToTheLocalSweepsResults:Fuzz.HostileCommands:FullDisk.AVcdCutShortIsAnError:FullDisk.EveryOtherOutputFailsProperly")
+  "Robots/GridPlannerPaths.*/viperx300:Robots/GridPlannerPaths.*/rozum:Robots/GridPlannerPaths.*/baxter:Refine/DronePlanningRuns.*/1:SweepCluster.SlurmArraysAreSplitAtMaxArraySize:SweepCluster.GnuParallelRunsTheJobListToTheLocalSweepsResults:Fuzz.HostileCommands:FullDisk.AVcdCutShortIsAnError:FullDisk.EveryOtherOutputFailsProperly:MistakeMessages.TraceWindowPastTheLastBatchWritesNothing")
 set(SANITIZE_SIM_TESTS
   SimTest.LoopOfDepthOneFifosDeadlocksAndIsReported
   SimTest.SameLoopWithDepthTwoFinishes

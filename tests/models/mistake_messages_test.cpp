@@ -157,6 +157,12 @@ TEST_F(MistakeMessages, TraceWindowOutOfRangeIsAnError) {
   expect_line(with(with({"run", config("drone")}, kSmall),
                    {"--report", dir_.str("r.json"), "--trace-window", "0"}),
               "--trace-window: only with --trace (it picks what the trace keeps)");
+}
+
+// Apart from the checks above because its error is thrown after the simulation, on a stack
+// SystemC has switched (not run under the sanitizers, like the full-disk tests:
+// tests/CMakeLists.txt).
+TEST_F(MistakeMessages, TraceWindowPastTheLastBatchWritesNothing) {
   // Past the task's last batch: known after the run, which then writes nothing.
   const std::vector<std::string> one =
       with(with({"run", config("drone")}, kSmall),
