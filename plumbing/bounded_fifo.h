@@ -12,6 +12,7 @@
 
 #include "models/util/rng.h"
 #include "plumbing/clock.h"
+#include "plumbing/critical_path_book.h"
 #include "plumbing/fifo_ports.h"
 #include "plumbing/timed_stats.h"
 
@@ -48,6 +49,13 @@ class BoundedFifo : public sc_core::sc_prim_channel,
         rng_(bp.seed),
         ring_(static_cast<std::size_t>(depth > 0 ? depth : 1)) {}
 
+  // The critical-path entries of a job found this FIFO full, and of its time waiting in it.
+  void attach_paths(CriticalPathBook& book, int full, int queued) {
+    book_ = &book;
+    full_entry_ = full;
+    queue_entry_ = queued;
+  }
+
   void write(const T& value) override { put(value); }
   void write(T&& value) override { put(std::move(value)); }
 
@@ -56,6 +64,17 @@ class BoundedFifo : public sc_core::sc_prim_channel,
                 counts_.empty_stall_cycles);
     account();
     T value = std::move(ring_[head_]);
+    if (CriticalPath* p = path_of(value)) {
+      // A job that waited here waited for its reader to be done with the one before it; the
+      // rest of its wait (the reader idle elsewhere) is this queue's.
+      const std::int64_t now = clock_.now();
+      if (p->at() < now && book_) {
+        if (const CriticalPath* before = book_->last_released()) p->follow(*before);
+      }
+      p->charge(queue_entry_, now, &name_);
+      // A writer waiting for room gets it from this read.
+      if (waiting_writers_ > 0) freed_by_ = *p;
+    }
     head_ = head_ + 1 == ring_.size() ? 0 : head_ + 1;
     --count_;
     ++counts_.reads;
@@ -84,18 +103,29 @@ class BoundedFifo : public sc_core::sc_prim_channel,
   // Stores the value once there is room (copied or moved as written, at that moment).
   template <class U>
   void put(U&& value) {
+    const std::int64_t called = clock_.now();
     if (bp_.probability > 0 && rng_.uniform() < bp_.probability) {
       const auto k =
           1 + static_cast<std::int64_t>(rng_.below(static_cast<std::uint64_t>(bp_.max_cycles)));
       counts_.backpressure_cycles += k;
       clock_.wait(k);
     }
+    const bool was_full = static_cast<int>(count_) >= depth_;
     stall_while([this] { return static_cast<int>(count_) >= depth_; }, read_event_,
                 waiting_writers_, counts_.full_stall_cycles);
     account();
     std::size_t tail = head_ + count_;
     if (tail >= ring_.size()) tail -= ring_.size();
     ring_[tail] = std::forward<U>(value);
+    // A written job's path: the writer's time up to the call, then the time it could not get in.
+    if (CriticalPath* path = path_of(ring_[tail])) {
+      path->charge_stage(called);
+      // A job that found the FIFO full entered when a read made room: it continues the path of
+      // the job read.
+      if (was_full) path->follow(freed_by_);
+      path->charge(full_entry_, clock_.now(), &name_);
+      if (book_) book_->released(*path);
+    }
     ++count_;
     occupancy_ = static_cast<int>(count_);
     if (occupancy_ > counts_.max_occupancy) counts_.max_occupancy = occupancy_;
@@ -129,6 +159,10 @@ class BoundedFifo : public sc_core::sc_prim_channel,
   const Clock& clock_;
   BackpressureSettings bp_;
   Rng rng_;
+  std::string name_ = name();  // for the critical path's hops
+  int full_entry_ = 0, queue_entry_ = 0;
+  CriticalPathBook* book_ = nullptr;
+  CriticalPath freed_by_;  // the path of the last job read while a writer waited
   // The queue: a ring of `depth` slots, allocated once (a deque allocates as it grows); the
   // oldest entry at head_.
   std::vector<T> ring_;

@@ -13,6 +13,7 @@
 #include "models/util/rng.h"
 #include "plumbing/bounded_fifo.h"
 #include "plumbing/clock.h"
+#include "plumbing/critical_path_book.h"
 #include "plumbing/trace_recorder.h"
 #include "plumbing/unit_activity.h"
 
@@ -31,21 +32,40 @@ class BuildContext {
   const Robot& robot;
   const Clock clock;
   TraceRecorder& trace;
+  CriticalPathBook paths;  // the schedule's critical path (plumbing/critical_path.h)
 
+  // Where a job's time waiting in a FIFO goes on the critical path: the queue of the stage that
+  // reads it (`resource`, counted towards `part`, the unit kind whose count would shorten it),
+  // or as `kind` (a batch start's wait is a dependence). Empty: the FIFO itself.
+  struct QueueCharge {
+    std::string resource, part;
+    PathKind kind = PathKind::kQueue;
+  };
   // A FIFO with the given depth, registered for statistics and owned here (a module's internal
   // stage buffers and the top level's channels alike). The FIFO's bits are its owner's inventory.
   template <class T>
-  BoundedFifo<T>* fifo(const std::string& name, int depth) {
+  BoundedFifo<T>* fifo(const std::string& name, int depth, const QueueCharge& queue = {}) {
     auto f = std::make_unique<BoundedFifo<T>>(name.c_str(), depth, clock, backpressure());
     BoundedFifo<T>* raw = f.get();
+    const std::string key = CriticalPathBook::fifo_key(name);
+    const std::string reader = queue.resource.empty() ? key : queue.resource;
+    // Time a job could not get in, and time it waited, both count towards its reader's part.
+    const std::string part = queue.part.empty() ? reader : queue.part;
+    raw->attach_paths(paths, paths.entry(key, PathKind::kFifoFull, part),
+                      paths.entry(reader, queue.kind, part));
     fifos_.push_back(raw);
     owned_fifos_.push_back(std::move(f));
     return raw;
   }
-  UnitActivity* unit(const std::string& name, const std::string& kind) {
+  // A unit whose work is charged to the job in hand as `service` (the tree-update logic's as
+  // commit).
+  UnitActivity* unit(const std::string& name, const std::string& kind,
+                     PathKind service = PathKind::kService) {
     owned_units_.push_back(std::make_unique<UnitActivity>(name, kind));
-    units_.push_back(owned_units_.back().get());
-    return owned_units_.back().get();
+    UnitActivity* u = owned_units_.back().get();
+    u->attach(&paths, paths.entry(kind, service), paths.entry(kind, PathKind::kQueue));
+    units_.push_back(u);
+    return u;
   }
 
   const std::vector<FifoProbe*>& fifos() const { return fifos_; }

@@ -76,9 +76,11 @@ std::int64_t PortedMemory::book(int group, std::int64_t from, std::int64_t earli
   return start + config_.latency;
 }
 
-std::int64_t PortedMemory::book_run(const AccessExtension& ext, bool write, std::int64_t arrival) {
+std::int64_t PortedMemory::book_run(AccessExtension& ext, bool write, std::int64_t arrival) {
   std::int64_t done = arrival;
   std::int64_t ready = arrival;  // a dependent access's earliest issue: the previous data back
+  std::int64_t ideal = arrival;  // the same with every port free
+  ext.uncontended_done = arrival;
   for (int i = 0; i < ext.count; ++i) {
     const std::int64_t address = ext.address >= 0 ? ext.address + i : SlotCalendar::kNoAddress;
     // An independent burst's i-th access could at best issue i / ports cycles after arrival
@@ -86,19 +88,29 @@ std::int64_t PortedMemory::book_run(const AccessExtension& ext, bool write, std:
     // booked from arrival, so it still takes any earlier slot a bank conflict left open.
     if (ext.dependent) {
       ready = book(ext.group, ready, ready, address, write);
+      ideal += config_.latency;
     } else {
       ready = book(ext.group, arrival, arrival + i / config_.ports, address, write);
+      ideal = arrival + i / config_.ports + config_.latency;
     }
     done = std::max(done, ready);
+    ext.uncontended_done = std::max(ext.uncontended_done, ideal);
   }
+  ext.last_group = ext.group;
+  ext.lead = 0;
   return done;
 }
 
-std::int64_t PortedMemory::book_chains(const AccessChains& chains, std::int64_t arrival) {
+std::int64_t PortedMemory::book_chains(AccessExtension& ext, std::int64_t arrival) {
   std::int64_t done = arrival;
   std::int64_t ready = arrival;
+  std::int64_t ideal = arrival;  // the chain's data back had every port been free
+  int lead = 0;
+  ext.uncontended_done = arrival;
+  ext.last_group = 0;
+  ext.lead = 0;
   started_.assign(groups_.size(), 0);  // chains begun per group, for their earliest issue
-  for (const AccessChains::Step& s : chains.steps()) {
+  for (const AccessChains::Step& s : ext.chains->steps()) {
     const auto g = static_cast<std::size_t>(s.group);
     for (int i = 0; i < s.count; ++i) {
       const std::int64_t address = s.address >= 0 ? s.address + i : SlotCalendar::kNoAddress;
@@ -106,11 +118,20 @@ std::int64_t PortedMemory::book_chains(const AccessChains& chains, std::int64_t 
         // Chains are independent: each may issue once its address is known; the k-th chain of
         // a group could at best issue k / ports cycles after that.
         const std::int64_t from = arrival + s.not_before;
-        ready = book(s.group, from, from + started_[g]++ / config_.ports, address, s.write);
+        const std::int64_t earliest = from + started_[g]++ / config_.ports;
+        ready = book(s.group, from, earliest, address, s.write);
+        ideal = earliest + config_.latency;
+        lead = s.not_before;
       } else {
         ready = book(s.group, ready, ready, address, s.write);
+        ideal += config_.latency;
       }
-      done = std::max(done, ready);
+      if (ready >= done) {
+        done = ready;
+        ext.last_group = s.group;
+        ext.lead = lead;
+      }
+      ext.uncontended_done = std::max(ext.uncontended_done, ideal);
     }
   }
   return done;
@@ -119,8 +140,8 @@ std::int64_t PortedMemory::book_chains(const AccessChains& chains, std::int64_t 
 void PortedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc_time& delay) {
   AccessExtension* ext = nullptr;
   trans.get_extension(ext);
-  const AccessExtension plain;  // a transaction without the extension: one access to group 0
-  const AccessExtension& e = ext ? *ext : plain;
+  AccessExtension plain;  // a transaction without the extension: one access to group 0
+  AccessExtension& e = ext ? *ext : plain;
   const int groups = static_cast<int>(groups_.size());
   bool ok = true;
   if (e.chains) {
@@ -138,7 +159,7 @@ void PortedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc
   for (SlotCalendar& c : calendars_) c.advance(now);
   const std::int64_t arrival = clock_.to_cycles(sc_core::sc_time_stamp() + delay);
   const std::int64_t done =
-      e.chains ? book_chains(*e.chains, arrival) : book_run(e, trans.is_write(), arrival);
+      e.chains ? book_chains(e, arrival) : book_run(e, trans.is_write(), arrival);
   delay = clock_.cycles(done) - sc_core::sc_time_stamp();
   trans.set_response_status(tlm::TLM_OK_RESPONSE);
 }
@@ -160,12 +181,51 @@ std::int64_t MemoryLink::transport(const Clock& clock, AccessExtension& ext, boo
     throw std::logic_error(std::string(socket.name()) + ": access to group " +
                            std::to_string(ext.group) + " refused: " + trans.get_response_string());
   }
-  return clock.to_cycles(sc_core::sc_time_stamp() + delay);
+  const std::int64_t done = clock.to_cycles(sc_core::sc_time_stamp() + delay);
+  last_ = {clock.now(), done, ext.uncontended_done, ext.last_group, ext.lead};
+  return done;
+}
+
+const MemoryLink::GroupEntries& MemoryLink::entries(int group) {
+  if (entries_.empty()) {
+    const std::string memory = target_ ? target_->basename() : memory_;
+    const std::vector<BankStats>* groups = target_ ? &target_->port_groups() : nullptr;
+    const std::size_t n = groups ? groups->size() : 1;
+    for (std::size_t g = 0; g < n; ++g) {
+      const std::string resource = memory + "." + (groups ? (*groups)[g].name : "port");
+      entries_.push_back({book_->entry(resource, PathKind::kMemory, memory),
+                          book_->entry(resource, PathKind::kPortWait, memory), resource});
+    }
+  }
+  return entries_[static_cast<std::size_t>(group) < entries_.size() ? group : 0];
+}
+
+void MemoryLink::charge(const Clock& clock, const Booking& b, int lead_entry) {
+  CriticalPath* path = book_ ? book_->current() : nullptr;
+  if (!path) return;
+  const std::int64_t now = clock.now();
+  const GroupEntries& e = entries(b.group);
+  path->charge_stage(b.arrival);
+  if (lead_entry < 0) {
+    path->charge_stage(b.arrival + b.lead);
+  } else {
+    path->charge(lead_entry, b.arrival + b.lead, &e.where);
+  }
+  path->charge(e.memory, std::min(now, b.uncontended_done), &e.where);
+  path->charge(e.port_wait, std::min(now, b.done), &e.where);
+  if (lead_entry < 0) {
+    path->charge_stage(now);
+  } else {
+    path->charge(lead_entry, now, &e.where);
+  }
 }
 
 std::int64_t MemoryLink::reserve(const Clock& clock, int group, int count, bool dependent,
                                  bool write) {
-  if (count <= 0) return clock.now();
+  if (count <= 0) {
+    last_ = {clock.now(), clock.now(), clock.now(), group, 0};
+    return clock.now();
+  }
   AccessExtension ext;
   ext.count = count;
   ext.dependent = dependent;
@@ -174,7 +234,10 @@ std::int64_t MemoryLink::reserve(const Clock& clock, int group, int count, bool 
 }
 
 std::int64_t MemoryLink::reserve_chains(const Clock& clock, const AccessChains& chains) {
-  if (chains.empty()) return clock.now();
+  if (chains.empty()) {
+    last_ = {clock.now(), clock.now(), clock.now(), 0, 0};
+    return clock.now();
+  }
   AccessExtension ext;
   ext.chains = &chains;
   bool write = false;
@@ -185,13 +248,19 @@ std::int64_t MemoryLink::reserve_chains(const Clock& clock, const AccessChains& 
 std::int64_t MemoryLink::access(const Clock& clock, int group, int count, bool dependent,
                                 bool write) {
   const std::int64_t t0 = clock.now();
-  clock.wait(reserve(clock, group, count, dependent, write) - t0);
+  reserve(clock, group, count, dependent, write);
+  const Booking b = last_;  // another thread may use the link while this one waits
+  clock.wait(b.done - t0);
+  charge(clock, b);
   return clock.now() - t0;
 }
 
 std::int64_t MemoryLink::access_chains(const Clock& clock, const AccessChains& chains) {
   const std::int64_t t0 = clock.now();
-  clock.wait(reserve_chains(clock, chains) - t0);
+  reserve_chains(clock, chains);
+  const Booking b = last_;
+  clock.wait(b.done - t0);
+  charge(clock, b);
   return clock.now() - t0;
 }
 

@@ -31,6 +31,7 @@
 #include "models/config/architecture_config.h"
 #include "plumbing/access_chains.h"
 #include "plumbing/clock.h"
+#include "plumbing/critical_path_book.h"
 #include "plumbing/hardware_part.h"
 #include "plumbing/slot_calendar.h"
 
@@ -44,6 +45,12 @@ struct AccessExtension : tlm::tlm_extension<AccessExtension> {
   std::int64_t address = SlotCalendar::kNoAddress;
   // If set, the transaction is these chains instead (count, dependent, group, address unused).
   const AccessChains* chains = nullptr;
+  // Set by the memory, for the critical path: when the last data would be back had no other
+  // access contended for the ports (it is back at the returned delay), the port group of the
+  // access that returned last, and the cycles its chain waited for its address to be known.
+  std::int64_t uncontended_done = 0;
+  int last_group = 0;
+  int lead = 0;
 
   tlm::tlm_extension_base* clone() const override { return new AccessExtension(*this); }
   void copy_from(const tlm::tlm_extension_base& other) override {
@@ -103,8 +110,8 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   // it issues after `earliest` as queueing; returns the cycle its data is back.
   std::int64_t book(int group, std::int64_t from, std::int64_t earliest, std::int64_t address,
                     bool write);
-  std::int64_t book_run(const AccessExtension& ext, bool write, std::int64_t arrival);
-  std::int64_t book_chains(const AccessChains& chains, std::int64_t arrival);
+  std::int64_t book_run(AccessExtension& ext, bool write, std::int64_t arrival);
+  std::int64_t book_chains(AccessExtension& ext, std::int64_t arrival);
 
   MemoryPortsConfig config_;
   const Clock& clock_;
@@ -121,6 +128,13 @@ enum HashPortGroup { kGridGroup = 0, kLinkedGroup = 1 };
 // builds the memories that some part's links name, and only those.
 class MemoryLink {
  public:
+  // One transaction's timing: issued at `arrival`, last data back at `done`, and what the
+  // critical path needs to split that time (AccessExtension's results).
+  struct Booking {
+    std::int64_t arrival = 0, done = 0, uncontended_done = 0;
+    int group = 0, lead = 0;
+  };
+
   MemoryLink(const char* name, std::string memory)
       : socket(name),
         contents_port((std::string(name) + "_contents").c_str()),
@@ -133,7 +147,10 @@ class MemoryLink {
   void bind(PortedMemory& target) {
     socket.bind(target.socket);
     contents_port.bind(target);
+    target_ = &target;
   }
+  // Charges the job in hand (CriticalPathBook::current) for the accesses it waits for.
+  void attach(CriticalPathBook& book) { book_ = &book; }
   // Issues `count` accesses to port group `group` (dependent: each after the previous one's data
   // is back; independent: as the group's ports allow) and waits until the last one's data is
   // back. Returns the cycles it took.
@@ -144,6 +161,13 @@ class MemoryLink {
   // is back, so the caller can do other work meanwhile (and wait for it when it needs the data).
   std::int64_t reserve(const Clock& clock, int group, int count, bool dependent, bool write);
   std::int64_t reserve_chains(const Clock& clock, const AccessChains& chains);
+  // The timing of the last transaction (read it before anything else can use the link).
+  const Booking& last_booking() const { return last_; }
+  // After waiting for `b`: charges the job in hand up to now. The time before the accesses
+  // issue goes to `lead_entry` (the stage's own entry if negative), their own cycles to this
+  // memory's port group, contention to its port wait, and any wait beyond `b.done` (the caller
+  // waited for something slower) to `lead_entry` as well.
+  void charge(const Clock& clock, const Booking& b, int lead_entry = -1);
   // The memory's data structure, as the memory's header documents it (C: a models/ type).
   template <class C>
   C& contents() {
@@ -152,11 +176,20 @@ class MemoryLink {
 
  private:
   std::int64_t transport(const Clock& clock, AccessExtension& ext, bool write);
+  struct GroupEntries {
+    int memory, port_wait;
+    std::string where;
+  };
+  const GroupEntries& entries(int group);
 
   std::string memory_;
   // One payload, reused: constructing one allocates its extension array. The memory's
   // b_transport never waits, so no two transactions of this link are in flight at once.
   tlm::tlm_generic_payload trans_;
+  PortedMemory* target_ = nullptr;
+  CriticalPathBook* book_ = nullptr;
+  Booking last_;
+  std::vector<GroupEntries> entries_;  // per port group, made on first use
 };
 
 }  // namespace scalempa

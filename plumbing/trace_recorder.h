@@ -28,6 +28,11 @@ class TraceRecorder {
     task_ = task;
     batch_ = batch;
   }
+  // Whether the trace keeps batch `batch` of task `task` (the window).
+  bool in_window(int task, std::int64_t batch) const {
+    return enabled_ && (window_.task < 0 || window_.task == task) && batch >= window_.first_batch &&
+           batch <= window_.last_batch;
+  }
   bool active() const {
     return enabled_ && (window_.task < 0 || window_.task == task_) &&
            batch_ >= window_.first_batch && batch_ <= window_.last_batch;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "plumbing/clock.h"
+#include "plumbing/critical_path_book.h"
 
 namespace scalempa {
 
@@ -13,14 +14,32 @@ class UnitActivity {
   UnitActivity(std::string name, std::string kind)
       : name_(std::move(name)), kind_(std::move(kind)) {}
 
+  // Charges the job in hand (CriticalPathBook::current) from now on: the time it waited before
+  // this unit took it to `queue`, the unit's work to `service`.
+  void attach(CriticalPathBook* book, int service, int queue) {
+    book_ = book;
+    service_ = service;
+    queue_ = queue;
+  }
   // Marks the unit busy for the next `cycles` cycles starting now and waits them out.
   void work(const Clock& clock, std::int64_t cycles) {
     if (cycles <= 0) return;
+    CriticalPath* path = book_ ? book_->current() : nullptr;
+    if (path) path->charge(queue_, clock.now(), &name_);
     busy_flag_ = true;
     busy_cycles_ += cycles;
     clock.wait(cycles);
     busy_flag_ = false;
+    if (path) path->charge(service_, clock.now(), &name_);
   }
+  // The job in hand spent the time since its last charge on this unit's work (a unit whose
+  // wait the caller does itself).
+  void charge_service(std::int64_t now) const {
+    if (CriticalPath* path = book_ ? book_->current() : nullptr)
+      path->charge(service_, now, &name_);
+  }
+  int service_entry() const { return service_; }
+  int queue_entry() const { return queue_; }
   // Counts busy cycles without waiting (the caller waits for a longer operation itself).
   void add_busy(std::int64_t cycles) { busy_cycles_ += cycles; }
 
@@ -34,6 +53,8 @@ class UnitActivity {
   std::string kind_;
   std::int64_t busy_cycles_ = 0;
   bool busy_flag_ = false;
+  CriticalPathBook* book_ = nullptr;
+  int service_ = 0, queue_ = 0;
 };
 
 }  // namespace scalempa

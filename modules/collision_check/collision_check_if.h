@@ -9,7 +9,7 @@ namespace scalempa {
 
 class CollisionCheckIf : public ModuleBase {
  public:
-  InPort<Candidate> extensions;
+  InPort<Extension> extensions;
   InPort<MotionRequest> requests;
   OutPort<MotionResponse> responses;
   OutPort<SearchJob> search_jobs;     // neighbourhood jobs for free extensions

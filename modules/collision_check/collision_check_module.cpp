@@ -22,12 +22,16 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
       rom_reads_per_point_(
           datapath_.kinematics() != nullptr && !ctx.robot.is_drone() ? 2 * ctx.robot.dof() : 0) {
   const FifoDepthsConfig& f = ctx.arch.fifos;
-  points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points);
+  // A point waiting in a buffer waits for the next stage: a free unit, the gather, the OBB
+  // load (so the OBB Memory), the SAT units.
+  points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points, {"cc_kinematics"});
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     const std::string p = "cc_unit" + std::to_string(u);
-    units_.push_back({ctx.fifo<Point>(p + "_gather", f.cc_gather),
-                      ctx.fifo<Point>(p + "_load", f.cc_load),
-                      ctx.fifo<Point>(p + "_sat", f.cc_sat),
+    // (A variant's own gather stages start with cell generation: the grid's.)
+    const std::string gatherer = gather == GatherStages::kVariant ? "cc_cells" : "cc_kinematics";
+    units_.push_back({ctx.fifo<Point>(p + "_gather", f.cc_gather, {"cc_gather", gatherer}),
+                      ctx.fifo<Point>(p + "_load", f.cc_load, {"cc_load", "obstacle_obb_memory"}),
+                      ctx.fifo<Point>(p + "_sat", f.cc_sat, {"sat"}),
                       ctx.unit(p + ".kinematics", "cc_kinematics"),
                       ctx.unit(p + ".sat", "sat"),
                       p,
@@ -52,6 +56,9 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
   check_point_ = actions_.declare("check_points", point);
   link_box_ = actions_.declare("link_boxes", link);
   sat_test_ = actions_.declare("sat_tests", test);
+  gather_entry_ = path_entry("cc_gather", PathKind::kService, "cc_kinematics");
+  load_entry_ = path_entry("cc_load", PathKind::kService, "obstacle_obb_memory");
+  points_full_ = path_entry("cc_check_points", PathKind::kFifoFull);
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     sc_core::sc_spawn([this, u] { kinematics_stage(u); },
                       sc_core::sc_gen_unique_name("kinematics"));
@@ -173,7 +180,8 @@ ModuleDesign CollisionCheckModule::inventory() const {
   return m;
 }
 
-void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Config& to) {
+void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Config& to,
+                                    CriticalPath& path) {
   ++task().stats.motions_checked;
   // The same points as CollisionChecker::motion_free, computed the same way.
   const int q = CollisionChecker::check_points(from, to, ctx_.planner.resolution());
@@ -189,27 +197,29 @@ void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Con
     p.q = datapath_.check_point(from, to, k, q);
     p.margin = margin;
     p.start = 0;
+    p.path = path;
     points_->write(std::move(p));
+    path.charge(points_full_, ctx_.clock.now());  // the next point waited for this one
   }
 }
 
 void CollisionCheckModule::extension_dispatcher() {
   for (;;) {
-    Candidate c = extensions->read();
+    Extension e = extensions->read();
     const int id = next_motion_++;
-    const Config from = task().kernel.tree().q(c.nearest);
-    const Config to = c.x_new;
-    motions_[id] = Motion{false, std::move(c), 0, 0, false};
-    dispatch(id, from, to);
+    const Config from = task().kernel.tree().q(e.candidate.nearest);
+    const Config to = e.candidate.x_new;
+    motions_[id] = Motion{false, std::move(e.candidate), 0, 0, false, {}};
+    dispatch(id, from, to, e.path);
   }
 }
 
 void CollisionCheckModule::request_dispatcher() {
   for (;;) {
-    const MotionRequest r = requests->read();
+    MotionRequest r = requests->read();
     const int id = next_motion_++;
-    motions_[id] = Motion{true, Candidate{}, r.tag, 0, false};
-    dispatch(id, r.from, r.to);
+    motions_[id] = Motion{true, Candidate{}, r.tag, 0, false, {}};
+    dispatch(id, r.from, r.to, r.path);
   }
 }
 
@@ -229,7 +239,10 @@ void CollisionCheckModule::kinematics_stage(int unit) {
     actions_.count(check_point_);
     actions_.count(link_box_, static_cast<std::int64_t>(p.links.size()));
     for (Obb& link : p.links) link.half_extents.array() += p.margin;
-    u.kinematics->work(ctx_.clock, cycles);
+    {
+      PathScope scope(ctx_.paths, p.path, u.kinematics->service_entry(), &u.kinematics->name());
+      u.kinematics->work(ctx_.clock, cycles);
+    }
     u.to_gather->write(std::move(p));
   }
 }
@@ -239,7 +252,10 @@ void CollisionCheckModule::gather_stage(int unit) {
   for (;;) {
     Point p = u.to_gather->read();
     const std::int64_t t0 = ctx_.clock.now();
-    gather(p, unit);
+    {
+      PathScope scope(ctx_.paths, p.path, gather_entry_, &u.gather_trace);
+      gather(p, unit);
+    }
     ctx_.trace.record("collision_check", u.gather_trace, "obstacle gather", t0, ctx_.clock.now());
     u.to_load->write(std::move(p));
   }
@@ -265,8 +281,11 @@ void CollisionCheckModule::load_stage(int unit) {
     for (const auto& c : p.candidates)
       for (int id : c) u.loads.single(0, false, id);
     const std::int64_t t0 = ctx_.clock.now();
-    obb_memory.access_chains(ctx_.clock, u.loads);
-    after_load(p, unit);
+    {
+      PathScope scope(ctx_.paths, p.path, load_entry_, &u.load_trace);
+      obb_memory.access_chains(ctx_.clock, u.loads);
+      after_load(p, unit);
+    }
     ctx_.trace.record("collision_check", u.load_trace, "OBB load", t0, ctx_.clock.now());
     u.to_sat->write(std::move(p));
   }
@@ -301,7 +320,10 @@ void CollisionCheckModule::sat_stage(int unit) {
         }
       }
     }
-    u.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
+    {
+      PathScope scope(ctx_.paths, p.path, u.sat->service_entry(), &u.sat->name());
+      u.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
+    }
     ctx_.trace.record("collision_check", u.sat_trace, collided ? "SAT (collision)" : "SAT (free)",
                       t0, ctx_.clock.now());
     point_done(p, collided);
@@ -315,19 +337,24 @@ void CollisionCheckModule::reset_candidates(Point& point) {
 
 void CollisionCheckModule::point_done(Point& point, bool collided) {
   const int motion = point.motion;
-  spare_points_.push_back(std::move(point));
   Motion& m = motions_[motion];
+  // Points finish in time order: the motion's time is its last point's.
+  m.path = point.path;
+  spare_points_.push_back(std::move(point));
   m.collided |= collided;
   if (--m.remaining > 0) return;
   Motion done = std::move(m);
   motions_.erase(motion);
   if (done.from_refinement) {
-    responses->write({done.tag, !done.collided});
+    responses->write({done.tag, !done.collided, std::move(done.path)});
   } else if (done.collided) {
     done.candidate.alive = false;
-    refinement->write({RefineMessage::kDropped, std::move(done.candidate)});
+    RefineMessage r{RefineMessage::kDropped, std::move(done.candidate)};
+    r.path = std::move(done.path);
+    refinement->write(std::move(r));
   } else {
-    search_jobs->write({SearchJob::kNeighborhood, std::move(done.candidate)});
+    search_jobs->write(
+        {SearchJob::kNeighborhood, std::move(done.candidate), 0, std::move(done.path)});
   }
 }
 

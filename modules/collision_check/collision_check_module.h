@@ -58,6 +58,7 @@ class CollisionCheckModule : public CollisionCheckIf {
     std::vector<Obb> links;
     std::vector<std::vector<int>> candidates;  // per link
     std::int64_t start = 0;
+    CriticalPath path;  // its motion's, from the dispatch on
   };
   // Fills point.candidates; waits for its own lookups and merging (GatherStages::kBuiltin only).
   virtual void gather(Point& point, int unit);
@@ -87,8 +88,10 @@ class CollisionCheckModule : public CollisionCheckIf {
     int tag = 0;
     int remaining = 0;
     bool collided = false;
+    CriticalPath path;  // of the point done last
   };
-  void dispatch(int motion_id, const Config& from, const Config& to);
+  // Cuts the motion into its points, each carrying `path` (which moves on as they go in).
+  void dispatch(int motion_id, const Config& from, const Config& to, CriticalPath& path);
   void extension_dispatcher();
   void request_dispatcher();
   void kinematics_stage(int unit);
@@ -121,6 +124,7 @@ class CollisionCheckModule : public CollisionCheckIf {
   int rom_reads_per_point_;  // sine and cosine reads: 2 D with a fixed datapath, none for a drone
   ObstacleSat sat_;          // this task's
   ActionCounter::Id check_point_, link_box_, sat_test_;
+  int gather_entry_ = 0, load_entry_ = 0, points_full_ = 0;  // critical-path entries
 };
 
 }  // namespace scalempa

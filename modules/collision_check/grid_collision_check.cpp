@@ -64,11 +64,15 @@ class GridCollisionCheck : public CollisionCheckModule {
     link_aabb_ = actions_.declare("link_aabbs", aabb);
     cell_ = actions_.declare("obstacle_cells", cell);
     collected_ = actions_.declare("collected_ids", id);
+    addresses_entry_ = path_entry("cc_addresses", PathKind::kService, "obstacle_hash_grid_memory");
     const FifoDepthsConfig& f = ctx.arch.fifos;
     for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
       const std::string p = unit_name(u);
-      stages_.push_back({ctx.fifo<GridPoint>(p + "_cells", f.cc_cells),
-                         ctx.fifo<GridPoint>(p + "_collect", f.cc_collect),
+      // A point waits in the first for address collection (so the obstacle grid's ports), in
+      // the second for the collector.
+      stages_.push_back({ctx.fifo<GridPoint>(p + "_cells", f.cc_cells,
+                                             {"cc_addresses", "obstacle_hash_grid_memory"}),
+                         ctx.fifo<GridPoint>(p + "_collect", f.cc_collect, {"cc_collector"}),
                          ctx.unit(p + ".cells", "cc_cells"),
                          ctx.unit(p + ".collector", "cc_collector"),
                          {},
@@ -155,6 +159,8 @@ class GridCollisionCheck : public CollisionCheckModule {
     Point point;
     std::vector<std::vector<CellKey>> cells;
     std::vector<std::vector<std::uint32_t>> ids;
+    // Its critical path is its point's (BoundedFifo charges it through this).
+    friend CriticalPath* path_of(GridPoint& g) { return &g.point.path; }
   };
   struct Stages {
     BoundedFifo<GridPoint>* to_collect;
@@ -191,7 +197,10 @@ class GridCollisionCheck : public CollisionCheckModule {
       actions_.count(link_aabb_, static_cast<std::int64_t>(g.point.links.size()));
       actions_.count(cell_, cells);
       if (obb_cell_test_) actions_.count(cell_test_, examined);
-      st.cells->work(ctx_.clock, ceil_div(examined * cell_latency_, cell_lanes_));
+      {
+        PathScope scope(ctx_.paths, g.point.path, st.cells->service_entry(), &st.cells->name());
+        st.cells->work(ctx_.clock, ceil_div(examined * cell_latency_, cell_lanes_));
+      }
       ctx_.trace.record("collision_check", st.cells_trace, "obstacle cells", t0, ctx_.clock.now());
       st.to_collect->write(std::move(g));
     }
@@ -218,7 +227,10 @@ class GridCollisionCheck : public CollisionCheckModule {
           st.chains.step(kLinkedGroup, a.cost.hops);
         }
       }
-      grid_memory.access_chains(ctx_.clock, st.chains);
+      {
+        PathScope scope(ctx_.paths, g.point.path, addresses_entry_, &st.collect_trace);
+        grid_memory.access_chains(ctx_.clock, st.chains);
+      }
       ctx_.trace.record("collision_check", st.collect_trace, "obstacle addresses", t0,
                         ctx_.clock.now());
       st.to_collector->write(std::move(g));
@@ -243,7 +255,10 @@ class GridCollisionCheck : public CollisionCheckModule {
         collected += static_cast<std::int64_t>(g.ids[l].size());
       }
       actions_.count(collected_, collected);
-      st.collector->work(ctx_.clock, collected);  // one ID compared per cycle
+      {
+        PathScope scope(ctx_.paths, p.path, st.collector->service_entry(), &st.collector->name());
+        st.collector->work(ctx_.clock, collected);  // one ID compared per cycle
+      }
       ctx_.trace.record("collision_check", st.collector_trace, "obstacle collector", t0,
                         ctx_.clock.now());
       gather_output(unit)->write(std::move(p));
@@ -269,6 +284,7 @@ class GridCollisionCheck : public CollisionCheckModule {
   std::int64_t cell_latency_ = 1;     // cycles per obstacle cell
   std::int64_t cell_lanes_ = 1;       // cells generated (and tested) at once
   ActionCounter::Id link_aabb_, cell_, cell_test_, collected_, box_test_;
+  int addresses_entry_ = 0;  // the critical path's address-collection entry
   bool obb_cell_test_ = true;
   bool aabb_test_ = false;
 };

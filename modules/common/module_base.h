@@ -18,6 +18,15 @@ class ModuleBase : public sc_core::sc_module, public HardwarePart {
  protected:
   ModuleBase(sc_core::sc_module_name name, BuildContext& ctx)
       : sc_core::sc_module(name), ctx_(ctx) {}
+  // A memory link of this module; its accesses charge the job in hand's critical path.
+  void uses(MemoryLink& link) {
+    HardwarePart::uses(link);
+    link.attach(ctx_.paths);
+  }
+  // An entry of the critical path (plumbing/critical_path_book.h).
+  int path_entry(const std::string& resource, PathKind kind, const std::string& part = "") {
+    return ctx_.paths.entry(resource, kind, part);
+  }
   BuildContext& ctx_;
 };
 

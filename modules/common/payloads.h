@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "models/planning/rrt_kernel.h"
+#include "plumbing/critical_path.h"
 
 namespace scalempa {
 
@@ -15,6 +16,7 @@ namespace scalempa {
 struct BatchStart {
   std::int64_t batch = 0;
   std::vector<Candidate> replay;
+  CriticalPath path;  // every payload carries its work's critical path (plumbing/critical_path.h)
 };
 
 // A job for a Neighbor Search lane: the nearest node to c.x_rand (from Sampling; `batch_size`
@@ -26,6 +28,13 @@ struct SearchJob {
   enum Kind { kNearest, kNeighborhood } kind = kNearest;
   Candidate candidate;
   int batch_size = 0;
+  CriticalPath path;
+};
+
+// Neighbor Search -> Collision Check: a steered, deduplicated x_new to check from its nearest.
+struct Extension {
+  Candidate candidate;
+  CriticalPath path;
 };
 
 // A message to Tree Refinement: the batch header (`count` samples accepted), a candidate with its
@@ -37,17 +46,20 @@ struct RefineMessage {
   Candidate candidate;
   int count = 0;  // kBatch: samples accepted
   int drawn = 0;  // kBatch: samples drawn, accepted or not
+  CriticalPath path;
 };
 
 // A motion to check, from Tree Refinement (parent, rewire and goal motions).
 struct MotionRequest {
   Config from, to;
   int tag = 0;
+  CriticalPath path;
 };
 
 struct MotionResponse {
   int tag = 0;
   bool free = false;
+  CriticalPath path;
 };
 
 }  // namespace scalempa

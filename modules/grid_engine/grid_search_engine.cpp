@@ -29,6 +29,11 @@ GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& c
   cell_address_ = actions_.declare("cell_addresses", address);
   node_insert_ = actions_.declare("node_inserts", insert);
   level_select_ = actions_.declare("level_selects", select);
+  // The address unit's time (one cell address per address_latency, a timing key, not a unit
+  // count) is its own part; level selection and folding happen at a batch start, on the
+  // tree-update logic's path.
+  address_entry_ = path_entry("grid_engine_address", PathKind::kService);
+  level_entry_ = path_entry("grid_engine_levels", PathKind::kService, "tr_update");
 }
 
 ModuleDesign GridSearchEngine::inventory() const {
@@ -77,7 +82,11 @@ void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, b
   const std::int64_t addresses_done =
       ctx_.clock.now() + static_cast<std::int64_t>(accesses.size()) * address;
   const std::int64_t done = memory.reserve_chains(ctx_.clock, chains);
+  const MemoryLink::Booking booking = memory.last_booking();
   ctx_.clock.wait(std::max(done, addresses_done) - ctx_.clock.now());
+  // The chain back last waited for its address, then for the memory; a lookup whose last
+  // address comes after every chain is back waits for the address unit.
+  memory.charge(ctx_.clock, booking, address_entry_);
 }
 
 void GridSearchEngine::begin_batch() {
@@ -85,7 +94,12 @@ void GridSearchEngine::begin_batch() {
   index().begin_batch(t.stats);
   // Density per level: a product over the dimensions and a compare, per level.
   const int levels = index().grid().levels();
+  const std::int64_t t0 = ctx_.clock.now();
   ctx_.clock.wait(levels);
+  if (CriticalPath* path = ctx_.paths.current()) {
+    path->charge_stage(t0);
+    path->charge(level_entry_, ctx_.clock.now());
+  }
   actions_.count(level_select_, levels);
   // Folding re-hashes the finest level into its enlarged table: every entry it reads and every
   // probe of the re-insertions in the Grid Memory, every chunk read or re-linked in the Linked
@@ -93,8 +107,11 @@ void GridSearchEngine::begin_batch() {
   // group's traffic is an independent burst; it is charged as writes (a rewrite of the table).
   const MemoryCost& fold = index().last_fold();
   const std::int64_t grid_done = memory.reserve(ctx_.clock, kGridGroup, fold.probes, false, true);
+  const MemoryLink::Booking grid_booking = memory.last_booking();
   const std::int64_t linked_done = memory.reserve(ctx_.clock, kLinkedGroup, fold.hops, false, true);
+  const MemoryLink::Booking linked_booking = memory.last_booking();
   ctx_.clock.wait(std::max(grid_done, linked_done) - ctx_.clock.now());
+  memory.charge(ctx_.clock, grid_done >= linked_done ? grid_booking : linked_booking, level_entry_);
 }
 
 int GridSearchEngine::nearest(const Config& q, std::int64_t batch, int* candidates) {

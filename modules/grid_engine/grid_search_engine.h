@@ -32,7 +32,8 @@ class GridSearchEngine : public GridEngineIf {
   void timed_accesses(const std::vector<CellAccess>& accesses, bool write);
 
   ActionCounter::Id cell_address_, node_insert_, level_select_;
-  AccessChains chains_;  // the call's chains (kept to reuse its storage)
+  int address_entry_ = 0, level_entry_ = 0;  // critical-path entries
+  AccessChains chains_;                      // the call's chains (kept to reuse its storage)
 };
 
 }  // namespace scalempa

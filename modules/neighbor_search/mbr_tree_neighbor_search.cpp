@@ -191,6 +191,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
             const std::int64_t cycles = evaluate_cycles(index_->entries(r));
             actions_.count(margin_, index_->entries(r));
             ctx_.clock.wait(cycles);
+            insert_unit_->charge_service(ctx_.clock.now());
             compute += cycles;
           }
         }
@@ -199,6 +200,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
           actions_.count(margin_, splits * pairs);
           const std::int64_t cycles = evaluate_cycles(splits * pairs);
           ctx_.clock.wait(cycles);
+          insert_unit_->charge_service(ctx_.clock.now());
           compute += cycles;
         }
         int count = 0;

@@ -12,7 +12,7 @@ namespace scalempa {
 class NeighborSearchIf : public ModuleBase {
  public:
   InPort<SearchJob> search_jobs;
-  OutPort<Candidate> extensions;      // to Collision Check: x_nearest -> x_new to check
+  OutPort<Extension> extensions;      // to Collision Check: x_nearest -> x_new to check
   OutPort<RefineMessage> refinement;  // to Tree Refinement: ready or dropped
   sc_core::sc_port<GridSearchIf> engine;
   MemoryLink tree_memory;

@@ -13,16 +13,18 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
   const FifoDepthsConfig& f = ctx.arch.fifos;
   for (int l = 0; l < ctx.arch.neighbor_search.lanes; ++l) {
     const std::string p = "ns_lane" + std::to_string(l);
-    lanes_.push_back({ctx.fifo<Item>(p + "_collect", f.ns_collect),
-                      ctx.fifo<Item>(p + "_distance", f.ns_distance),
-                      ctx.fifo<Item>(p + "_finish", f.ns_finish),
-                      ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".steer", "ns_steer"), p,
-                      p + ".lookup", p + ".collect", p + ".distance", p + ".steer"});
+    // A job waiting in a lane's stage buffer waits for the lane's next stage.
+    lanes_.push_back(
+        {ctx.fifo<Item>(p + "_collect", f.ns_collect, {"ns_collect", "ns_lookup"}),
+         ctx.fifo<Item>(p + "_distance", f.ns_distance, {"ns_distance_stage", "ns_distance"}),
+         ctx.fifo<Item>(p + "_finish", f.ns_finish, {"ns_steer"}),
+         ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".steer", "ns_steer"), p, p + ".lookup",
+         p + ".collect", p + ".distance", p + ".steer"});
   }
-  chunks_ = ctx.fifo<Chunk>("ns_chunks", f.ns_chunks);
+  chunks_ = ctx.fifo<Chunk>("ns_chunks", f.ns_chunks, {"ns_distance"});
   for (int u = 0; u < ctx.arch.neighbor_search.distance_units; ++u)
     distance_units_.push_back(ctx.unit("ns_distance" + std::to_string(u), "ns_distance"));
-  steered_ = ctx.fifo<SearchJob>("ns_dedup", f.ns_dedup);
+  steered_ = ctx.fifo<SearchJob>("ns_dedup", f.ns_dedup, {"ns_dedup"});
   dedup_unit_ = ctx.unit("ns.dedup", "ns_dedup");
   // A distance: a difference per DOF squared and summed, one comparison with the best (or r_near);
   // the candidate passes through the candidate buffer and updates the lane registers. Steering: the
@@ -44,6 +46,9 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
   distance_ = actions_.declare("distance_evals", distance);
   steer_ = actions_.declare("steers", steer);
   dedup_pair_ = actions_.declare("dedup_pairs", dedup);
+  collect_entry_ = path_entry("ns_collect", PathKind::kService, "ns_lookup");
+  chunks_full_ = path_entry("ns_chunks", PathKind::kFifoFull);
+  dedup_order_ = path_entry("ns_dedup_order", PathKind::kQueue, "ns_lookup");
   for (int l = 0; l < ctx.arch.neighbor_search.lanes; ++l) {
     sc_core::sc_spawn([this, l] { lookup_stage(l); }, sc_core::sc_gen_unique_name("lookup"));
     sc_core::sc_spawn([this, l] { collect_stage(l); }, sc_core::sc_gen_unique_name("collect"));
@@ -110,10 +115,13 @@ void NeighborSearchModule::lookup_stage(int lane) {
     Item item;
     item.job = search_jobs->read();
     item.start = ctx_.clock.now();
-    L.lookup->busy_flag() = true;
-    item.found = find(item.job);
-    L.lookup->busy_flag() = false;
-    L.lookup->add_busy(ctx_.clock.now() - item.start);
+    {
+      PathScope scope(ctx_.paths, item.job.path, L.lookup->service_entry(), &L.lookup->name());
+      L.lookup->busy_flag() = true;
+      item.found = find(item.job);
+      L.lookup->busy_flag() = false;
+      L.lookup->add_busy(ctx_.clock.now() - item.start);
+    }
     ctx_.trace.record(
         "neighbor_search", L.lookup_trace,
         item.job.kind == SearchJob::kNearest ? "nearest lookup" : "neighborhood lookup", item.start,
@@ -127,8 +135,11 @@ void NeighborSearchModule::collect_stage(int lane) {
   for (;;) {
     Item item = L.to_collect->read();
     const std::int64_t t0 = ctx_.clock.now();
-    // Candidate configurations are independent reads: a burst.
-    tree_memory.access(ctx_.clock, 0, item.found.candidates, false, false);
+    {
+      PathScope scope(ctx_.paths, item.job.path, collect_entry_, &L.collect_trace);
+      // Candidate configurations are independent reads: a burst.
+      tree_memory.access(ctx_.clock, 0, item.found.candidates, false, false);
+    }
     ctx_.trace.record("neighbor_search", L.collect_trace, "candidate collection", t0,
                       ctx_.clock.now(), item.job.candidate.index);
     L.to_distance->write(std::move(item));
@@ -138,6 +149,8 @@ void NeighborSearchModule::collect_stage(int lane) {
 void NeighborSearchModule::distance_stage(int lane) {
   Lane& L = lanes_[static_cast<std::size_t>(lane)];
   const int chunk = ctx_.arch.neighbor_search.distance_chunk;
+  const int units_service = distance_units_.front()->service_entry();
+  const int units_queue = distance_units_.front()->queue_entry();
   for (;;) {
     Item item = L.to_distance->read();
     const std::int64_t t0 = ctx_.clock.now();
@@ -146,10 +159,15 @@ void NeighborSearchModule::distance_stage(int lane) {
     // see the job as done while the lane still queues the rest.
     L.pending = (n + chunk - 1) / chunk;
     L.ready = t0;
+    L.last_taken = t0;
     for (int first = 0; first < n; first += chunk)
       chunks_->write({lane, std::min(chunk, n - first), item.job.candidate.index});
+    item.job.path.charge(chunks_full_, ctx_.clock.now());
     while (L.pending > 0) sc_core::wait(*L.chunks_done);
     ctx_.clock.wait(L.ready - ctx_.clock.now());  // the last results leave the pipeline
+    // The job's time is its last task's: waiting for a unit, then on it and its pipeline.
+    item.job.path.charge(units_queue, L.last_taken);
+    item.job.path.charge(units_service, ctx_.clock.now(), &L.distance_trace);
     ctx_.trace.record("neighbor_search", L.distance_trace, "distance", t0, ctx_.clock.now(),
                       item.job.candidate.index);
     L.to_finish->write(std::move(item));
@@ -169,7 +187,11 @@ void NeighborSearchModule::distance_unit(int unit) {
     ctx_.trace.record("neighbor_search", u->name(), "distance task", t0, ctx_.clock.now(),
                       c.sample);
     Lane& L = lanes_[static_cast<std::size_t>(c.lane)];
-    L.ready = std::max(L.ready, ctx_.clock.now() + ns.distance_pipeline);
+    const std::int64_t ready = ctx_.clock.now() + ns.distance_pipeline;
+    if (ready >= L.ready) {
+      L.ready = ready;
+      L.last_taken = t0;
+    }
     if (--L.pending == 0) L.chunks_done->notify(sc_core::SC_ZERO_TIME);
   }
 }
@@ -184,12 +206,18 @@ void NeighborSearchModule::finish_stage(int lane) {
       const std::int64_t t0 = ctx_.clock.now();
       t.kernel.steer(c, item.found.nearest);
       actions_.count(steer_);
-      L.datapath->work(ctx_.clock, ctx_.arch.neighbor_search.steer_latency);
+      {
+        PathScope scope(ctx_.paths, item.job.path, L.datapath->service_entry(),
+                        &L.datapath->name());
+        L.datapath->work(ctx_.clock, ctx_.arch.neighbor_search.steer_latency);
+      }
       ctx_.trace.record("neighbor_search", L.steer_trace, "steer", t0, ctx_.clock.now(), c.index);
       steered_->write(std::move(item.job));
     } else {
       t.kernel.set_near(c, std::move(item.found.near));
-      refinement->write({RefineMessage::kReady, std::move(c)});
+      RefineMessage m{RefineMessage::kReady, std::move(c)};
+      m.path = std::move(item.job.path);
+      refinement->write(std::move(m));
     }
   }
 }
@@ -202,7 +230,7 @@ void NeighborSearchModule::dedup_collect() {
     DedupBatch& b = dedup_[job.candidate.batch];
     b.size = job.batch_size;
     const int index = job.candidate.index;
-    b.waiting.emplace(index, std::move(job.candidate));
+    b.waiting.emplace(index, Extension{std::move(job.candidate), std::move(job.path)});
     dedup_arrived_.notify(sc_core::SC_ZERO_TIME);
   }
 }
@@ -221,19 +249,29 @@ void NeighborSearchModule::dedup_stage() {
     const std::int64_t batch = it->first;
     DedupBatch& b = it->second;
     auto w = b.waiting.find(b.next);
-    Candidate c = std::move(w->second);
+    Extension e = std::move(w->second);
     b.waiting.erase(w);
+    Candidate& c = e.candidate;
     const std::int64_t t0 = ctx_.clock.now();
-    const int compared = task().kernel.deduplicate_one(b.released, b.released.size(), c);
-    actions_.count(dedup_pair_, compared);
-    dedup_unit_->work(ctx_.clock, std::max(1, compared));  // one cell-tag compare per pair
+    // A candidate steered before an earlier one of its batch waited for that one's release.
+    if (b.next > 0) e.path.follow(b.last_released);
+    e.path.charge(dedup_order_, t0);
+    {
+      PathScope scope(ctx_.paths, e.path, dedup_unit_->service_entry(), &dedup_unit_->name());
+      const int compared = task().kernel.deduplicate_one(b.released, b.released.size(), c);
+      actions_.count(dedup_pair_, compared);
+      dedup_unit_->work(ctx_.clock, std::max(1, compared));  // one cell-tag compare per pair
+    }
     ctx_.trace.record("neighbor_search", "dedup", "deduplicate", t0, ctx_.clock.now(), c.index);
     b.released.push_back(c);
+    b.last_released = e.path;
     const bool last = ++b.next == b.size;
     if (c.alive) {
-      extensions->write(std::move(c));
+      extensions->write(std::move(e));
     } else {
-      refinement->write({RefineMessage::kDropped, std::move(c)});
+      RefineMessage m{RefineMessage::kDropped, std::move(c)};
+      m.path = std::move(e.path);
+      refinement->write(std::move(m));
     }
     if (last) dedup_.erase(batch);
   }

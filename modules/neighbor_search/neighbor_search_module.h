@@ -72,6 +72,7 @@ class NeighborSearchModule : public NeighborSearchIf {
     // leave a unit's pipeline.
     int pending = 0;
     std::int64_t ready = 0;
+    std::int64_t last_taken = 0;  // when a unit took the task whose results are back last
     std::unique_ptr<sc_core::sc_event> chunks_done = std::make_unique<sc_core::sc_event>();
   };
   std::vector<Lane> lanes_;
@@ -83,13 +84,15 @@ class NeighborSearchModule : public NeighborSearchIf {
   struct DedupBatch {
     int size = 0;
     int next = 0;
-    std::map<int, Candidate> waiting;
+    std::map<int, Extension> waiting;
     std::vector<Candidate> released;
+    CriticalPath last_released;  // the path of the candidate released last
   };
   std::map<std::int64_t, DedupBatch> dedup_;
   sc_core::sc_event dedup_arrived_;
   UnitActivity* dedup_unit_;
   ActionCounter::Id distance_, steer_, dedup_pair_;
+  int collect_entry_ = 0, chunks_full_ = 0, dedup_order_ = 0;  // critical-path entries
 };
 
 }  // namespace scalempa

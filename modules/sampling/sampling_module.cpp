@@ -17,6 +17,8 @@ SamplingModule::SamplingModule(sc_core::sc_module_name name, BuildContext& ctx)
   pair.comparisons = dof;  // against the filter distance
   sample_ = actions_.declare("samples", sample);
   filter_pair_ = actions_.declare("filter_pairs", pair);
+  jobs_full_ = path_entry("search_jobs", PathKind::kFifoFull);
+  header_full_ = path_entry("refinement", PathKind::kFifoFull);
   SC_THREAD(run);
 }
 
@@ -48,13 +50,17 @@ void SamplingModule::run() {
     BatchStart order = go->read();
     TaskContext& t = task();
     const std::int64_t start = ctx_.clock.now();
+    // The batch's jobs continue the path of the commit that started it.
+    PathScope scope(ctx_.paths, order.path, unit_->service_entry(), &unit_->name());
     if (!order.replay.empty()) {
       // The samples come back from the batch buffer: one cycle, no draw, no filter.
       unit_->work(ctx_.clock, 1);
       ctx_.trace.record("sampling", "lfsr+filter", "replay", start, ctx_.clock.now());
       const int size = static_cast<int>(order.replay.size());
-      for (Candidate& c : order.replay)
-        search_jobs->write({SearchJob::kNearest, std::move(c), size});
+      for (Candidate& c : order.replay) {
+        search_jobs->write({SearchJob::kNearest, std::move(c), size, order.path});
+        order.path.charge(jobs_full_, ctx_.clock.now());  // the next job waited for this one
+      }
       continue;
     }
     int drawn = 0;
@@ -68,9 +74,13 @@ void SamplingModule::run() {
     header.kind = RefineMessage::kBatch;
     header.count = static_cast<int>(batch.size());
     header.drawn = drawn;
+    header.path = order.path;
     batch_header->write(header);
+    order.path.charge(header_full_, ctx_.clock.now());
     for (Candidate& c : batch) {
-      search_jobs->write({SearchJob::kNearest, std::move(c), static_cast<int>(batch.size())});
+      search_jobs->write(
+          {SearchJob::kNearest, std::move(c), static_cast<int>(batch.size()), order.path});
+      order.path.charge(jobs_full_, ctx_.clock.now());
     }
   }
 }

@@ -30,6 +30,7 @@ class SamplingModule : public SamplingIf {
 
   UnitActivity* unit_;
   ActionCounter::Id sample_, filter_pair_;
+  int jobs_full_ = 0, header_full_ = 0;  // critical-path entries of its output channels
 };
 
 }  // namespace scalempa

@@ -14,7 +14,7 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
     : TreeRefinementIf(name, ctx),
       max_in_flight_(max_in_flight > 0 ? max_in_flight : ctx.arch.fifos.cc_responses),
       unit_(ctx.unit("tr.refine", "tr_refine")),
-      commit_unit_(ctx.unit("tr.update", "tr_update")),
+      commit_unit_(ctx.unit("tr.update", "tr_update", PathKind::kCommit)),
       validate_unit_(ctx.planner.reexecute_stale ? ctx.unit("tr.validate", "tr_validate")
                                                  : nullptr) {
   // Cost-to-come and rewire-cost additions; the comparisons ordering parents and deciding
@@ -28,6 +28,11 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
   cost_add_ = actions_.declare("cost_adds", add);
   cost_compare_ = actions_.declare("cost_compares", compare);
   cost_update_ = actions_.declare("cost_updates", update);
+  // A check waiting for a credit waits for room in cc_responses; the checks abandoned at a
+  // task's end are Collision Check's.
+  credit_entry_ = path_entry("cc_responses", PathKind::kFifoFull);
+  requests_full_ = path_entry("cc_requests", PathKind::kFifoFull);
+  drain_entry_ = path_entry("cc_drain", PathKind::kQueue, "cc_kinematics");
   if (ctx.planner.reexecute_stale) {
     // A stale check: a squared distance over the robot's DOF and its compare (with x_nearest's
     // distance or r_near^2), on the validation unit.
@@ -92,6 +97,7 @@ void TreeRefinementModule::input_thread() {
       b.header = true;
       b.count = m.count;
       b.drawn = m.drawn;
+      b.header_path = std::move(m.path);
     } else {
       b.messages.push_back(std::move(m));
     }
@@ -106,18 +112,21 @@ RefineMessage TreeRefinementModule::next_message(BatchBuffer& b) {
   return m;
 }
 
-int TreeRefinementModule::issue(const std::pair<Config, Config>& motion) {
+int TreeRefinementModule::issue(const std::pair<Config, Config>& motion, CriticalPath& path) {
   const int tag = next_tag_++;
-  cc_requests->write({motion.first, motion.second, tag});
+  // Time since the path last moved went waiting for a credit.
+  path.charge(credit_entry_, ctx_.clock.now());
+  cc_requests->write({motion.first, motion.second, tag, path});
+  path.charge(requests_full_, ctx_.clock.now());
   ++outstanding_;
   return tag;
 }
 
 void TreeRefinementModule::response_thread() {
   for (;;) {
-    const MotionResponse r = cc_responses->read();
+    MotionResponse r = cc_responses->read();
     --outstanding_;
-    if (abandoned_.erase(r.tag) == 0) responses_[r.tag] = r.free;
+    if (abandoned_.erase(r.tag) == 0) responses_[r.tag] = {r.free, std::move(r.path)};
     responded_.notify(sc_core::SC_ZERO_TIME);
   }
 }
@@ -130,36 +139,40 @@ void TreeRefinementModule::take_response() {
 void TreeRefinementModule::refiner_thread() {
   for (;;) {
     while (to_refine_.empty()) sc_core::wait(refine_queued_);
-    Candidate* c = to_refine_.front();
+    const auto [c, path] = to_refine_.front();
     to_refine_.pop_front();
-    refine(*c);
+    {
+      PathScope scope(ctx_.paths, *path, unit_->service_entry(), &unit_->name());
+      refine(*c, *path);
+    }
     --refining_;
     refined_.notify(sc_core::SC_ZERO_TIME);
   }
 }
 
-std::vector<bool> TreeRefinementModule::check(
-    const std::vector<std::pair<Config, Config>>& motions) {
+std::vector<bool> TreeRefinementModule::check(const std::vector<std::pair<Config, Config>>& motions,
+                                              CriticalPath& path) {
   std::vector<int> tags;
   std::vector<bool> result(motions.size(), false);
   std::size_t done = 0;
   while (done < motions.size()) {
     while (tags.size() < motions.size() && outstanding_ < max_in_flight_)
-      tags.push_back(issue(motions[tags.size()]));
+      tags.push_back(issue(motions[tags.size()], path));
     // Other refiners may hold every credit: then there is nothing of ours to look for yet.
     const auto r = done < tags.size() ? responses_.find(tags[done]) : responses_.end();
     if (r == responses_.end()) {
       take_response();
       continue;
     }
-    result[done++] = r->second;
+    result[done++] = r->second.free;
+    path.follow(r->second.path);
     responses_.erase(r);
   }
   return result;
 }
 
-std::size_t TreeRefinementModule::first_free(
-    const std::vector<std::pair<Config, Config>>& motions) {
+std::size_t TreeRefinementModule::first_free(const std::vector<std::pair<Config, Config>>& motions,
+                                             CriticalPath& path) {
   std::vector<int> tags;
   std::size_t decided = 0;  // motions before it are known to collide
   while (decided < motions.size()) {
@@ -167,14 +180,15 @@ std::size_t TreeRefinementModule::first_free(
     // past it (with one credit this is the serial search exactly).
     const auto r = decided < tags.size() ? responses_.find(tags[decided]) : responses_.end();
     if (r != responses_.end()) {
-      const bool free = r->second;
+      const bool free = r->second.free;
+      path.follow(r->second.path);
       responses_.erase(r);
       if (free) break;
       ++decided;
       continue;
     }
     if (tags.size() < motions.size() && outstanding_ < max_in_flight_) {
-      tags.push_back(issue(motions[tags.size()]));
+      tags.push_back(issue(motions[tags.size()], path));
       continue;
     }
     take_response();
@@ -197,7 +211,7 @@ void TreeRefinementModule::drain_checks() {
   responses_.clear();
 }
 
-void TreeRefinementModule::refine(Candidate& c) {
+void TreeRefinementModule::refine(Candidate& c, CriticalPath& path) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
   const int k = static_cast<int>(c.near.size());
@@ -219,14 +233,14 @@ void TreeRefinementModule::refine(Candidate& c) {
     if (o.known_free) break;
     motions.emplace_back(t.kernel.tree().q(o.id), c.x_new);
   }
-  t.kernel.take_parent(c, options[first_free(motions)]);
+  t.kernel.take_parent(c, options[first_free(motions, path)]);
   const std::vector<int> gains = t.kernel.rewire_gains(c);
   cost_unit_.lock();
   unit_->work(ctx_.clock, 1 + (k + width - 1) / width);
   cost_unit_.unlock();
   motions.clear();
   for (int id : gains) motions.emplace_back(c.x_new, t.kernel.tree().q(id));
-  const std::vector<bool> free = check(motions);
+  const std::vector<bool> free = check(motions, path);
   c.rewires.clear();
   for (std::size_t i = 0; i < gains.size(); ++i) {
     if (free[i]) c.rewires.push_back(gains[i]);
@@ -241,11 +255,19 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
   // Grid Search Engine inserts the node into the node grid (another memory), and nothing of
   // the commit reads them back. The commit ends when the last write is done.
   std::int64_t written = t0;
+  MemoryLink::Booking last_write;  // the write whose data is done last
+  const auto book_write = [&](int count) {
+    const std::int64_t done = tree_memory.reserve(ctx_.clock, 0, count, false, true);
+    if (done >= written) {
+      written = done;
+      last_write = tree_memory.last_booking();
+    }
+  };
   for (Candidate& c : batch) {
     if (!c.alive) continue;
     const int id = t.kernel.add_node(c);
     if (id < 0) break;  // the Exploration Tree Memory is full (the kernel ends the task)
-    written = std::max(written, tree_memory.reserve(ctx_.clock, 0, 1, false, true));
+    book_write(1);
     if (!engine->insert(id)) {
       t.kernel.report_memory_full();
       break;
@@ -254,13 +276,13 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
     actions_.count(cost_update_, updated);
     // Each rewire writes a parent pointer; each node whose cost changed is read and written.
     const int rewrites = static_cast<int>(c.rewires.size()) + 2 * updated;
-    if (rewrites > 0)
-      written = std::max(written, tree_memory.reserve(ctx_.clock, 0, rewrites, false, true));
+    if (rewrites > 0) book_write(rewrites);
     commit_unit_->work(ctx_.clock, 1 + static_cast<std::int64_t>(c.rewires.size()));
     if (t.kernel.near_goal(c))
-      t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}})[0]);
+      t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}}, control_path_)[0]);
   }
   ctx_.clock.wait(written - ctx_.clock.now());
+  if (written > t0) tree_memory.charge(ctx_.clock, last_write);
   ctx_.trace.record("tree_refinement", "tree-update", "commit", t0, ctx_.clock.now());
 }
 
@@ -274,24 +296,29 @@ bool TreeRefinementModule::start_batch() {
   ctx_.trace.set_context(t.task.id, t.batch_index);
   engine->begin_batch();
   t.kernel.begin_batch();
-  go->write({t.batch_index, {}});
+  // The batch's front continues the path of the commit that let it start.
+  go->write({t.batch_index, {}, control_path_});
   ++t.batch_index;
   return true;
 }
 
 void TreeRefinementModule::collect(BatchBuffer& b, std::vector<Candidate>& candidates,
-                                   bool refine_now) {
+                                   std::vector<CriticalPath>& paths, bool refine_now) {
   // The batch buffer, in sample order: a candidate stays where its sample was drawn.
   for (int processed = 0; processed < b.count; ++processed) {
     RefineMessage m = next_message(b);
-    Candidate& slot = candidates[static_cast<std::size_t>(m.candidate.index)];
+    const auto i = static_cast<std::size_t>(m.candidate.index);
+    Candidate& slot = candidates[i];
     slot = std::move(m.candidate);
-    if (refine_now && m.kind == RefineMessage::kReady) queue_refine(slot);
+    paths[i] = std::move(m.path);
+    paths[i].set_replaying(false, 0);  // a replayed sample is back
+    if (refine_now && m.kind == RefineMessage::kReady) queue_refine(slot, paths[i]);
   }
 }
 
-void TreeRefinementModule::queue_refine(Candidate& c) {
-  to_refine_.push_back(&c);
+void TreeRefinementModule::queue_refine(Candidate& c, CriticalPath& path) {
+  path.follow(control_path_);
+  to_refine_.emplace_back(&c, &path);
   ++refining_;
   refine_queued_.notify(sc_core::SC_ZERO_TIME);
 }
@@ -312,7 +339,9 @@ bool TreeRefinementModule::revalidate(std::int64_t batch, std::vector<Candidate>
                     ctx_.clock.now());
   if (!stale) return false;
   engine->replay_batch(batch);
-  go->write({batch, candidates});
+  BatchStart replay{batch, candidates, control_path_};
+  replay.path.set_replaying(true, ctx_.paths.replay_entry());
+  go->write(std::move(replay));
   return true;
 }
 
@@ -322,17 +351,34 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
   while (!b.header) sc_core::wait(buffered_);
   ctx_.trace.set_context(t.task.id, batch);
   std::vector<Candidate> candidates(static_cast<std::size_t>(b.count));
+  std::vector<CriticalPath> paths(static_cast<std::size_t>(b.count));
+  // The commit waits for every message of the batch, the header included.
+  const auto wait_for_all = [&] {
+    control_path_.follow(b.header_path);
+    for (const CriticalPath& p : paths) control_path_.follow(p);
+  };
   // With re-execution nothing is refined before the batch is known fresh.
   const bool validate = !discard && t.kernel.reexecutes();
-  collect(b, candidates, !discard && !validate);
+  collect(b, candidates, paths, !discard && !validate);
   if (validate) {
-    if (revalidate(batch, candidates)) collect(b, candidates, false);
-    for (Candidate& c : candidates) {
-      if (c.alive) queue_refine(c);
+    wait_for_all();
+    if (revalidate(batch, candidates)) {
+      collect(b, candidates, paths, false);
+      wait_for_all();
+    }
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      if (candidates[i].alive) queue_refine(candidates[i], paths[i]);
     }
   }
   while (refining_ > 0) sc_core::wait(refined_);
+  wait_for_all();
   if (!discard) commit(candidates);
+  ctx_.paths.committed(t.task.id, batch, control_path_, ctx_.trace.in_window(t.task.id, batch));
+  // Hops are logged for the batches whose records the trace window keeps: this path leads to
+  // the next commit and, through the batch started now, to the one D later.
+  const int depth = t.kernel.speculation_depth();
+  control_path_.log_hops(ctx_.trace.in_window(t.task.id, batch + 1) ||
+                         ctx_.trace.in_window(t.task.id, batch + depth));
   t.kernel.end_batch(b.drawn, b.sat_before, b.dist_before, false);
   t.batch_cycles.add(ctx_.clock.now() - b.start);
   batches_.erase(batch);
@@ -342,9 +388,15 @@ void TreeRefinementModule::control_thread() {
   for (;;) {
     sc_core::wait(task_start_);
     TaskContext& t = task();
+    control_path_.start(ctx_.clock.now());
+    const int depth = t.kernel.speculation_depth();
+    bool log = false;
+    for (int k = 0; k < depth; ++k) log = log || ctx_.trace.in_window(t.task.id, k);
+    control_path_.log_hops(log);
+    PathScope scope(ctx_.paths, control_path_, commit_unit_->service_entry(),
+                    &commit_unit_->name());
     // The root goes into the node grid first (unless a memory already ended the task).
     if (!t.kernel.finished() && !engine->insert(0)) t.kernel.report_memory_full();
-    const int depth = t.kernel.speculation_depth();
     while (t.batch_index < depth && start_batch()) {
     }
     // Commit the oldest batch, then start the one D later: the kernel's order.
@@ -353,6 +405,8 @@ void TreeRefinementModule::control_thread() {
       start_batch();
     }
     drain_checks();
+    control_path_.charge(drain_entry_, ctx_.clock.now());
+    ctx_.paths.task_done(control_path_);
     task_done_.notify(sc_core::SC_ZERO_TIME);
   }
 }

@@ -42,6 +42,7 @@ class TreeRefinementModule : public TreeRefinementIf {
     int count = 0;  // samples accepted
     int drawn = 0;  // samples drawn
     std::deque<RefineMessage> messages;
+    CriticalPath header_path;
     std::int64_t start = 0;  // the cycle it was started
     std::int64_t sat_before = 0, dist_before = 0;
   };
@@ -54,22 +55,27 @@ class TreeRefinementModule : public TreeRefinementIf {
   // messages are still awaited, so no work of this task is left when the next one starts).
   void back(std::int64_t batch, bool discard);
   RefineMessage next_message(BatchBuffer& b);
-  // Takes the batch's b.count messages into `candidates` (in sample order), queueing the ready
-  // ones for refinement if `refine_now`.
-  void collect(BatchBuffer& b, std::vector<Candidate>& candidates, bool refine_now);
-  void queue_refine(Candidate& c);
+  // Takes the batch's b.count messages into `candidates` and their paths into `paths` (in
+  // sample order), queueing the ready ones for refinement if `refine_now`.
+  void collect(BatchBuffer& b, std::vector<Candidate>& candidates, std::vector<CriticalPath>& paths,
+               bool refine_now);
+  // Queues `c` for a refiner; its refinement starts once both it and the tree-update logic
+  // (the control path) are there.
+  void queue_refine(Candidate& c, CriticalPath& path);
   // Correctness-ensured speculation: checks the batch's front against the nodes committed
   // since its view and, if stale, sends its samples through the front again. True if it did.
   bool revalidate(std::int64_t batch, std::vector<Candidate>& candidates);
-  void refine(Candidate& c);
+  void refine(Candidate& c, CriticalPath& path);
   void commit(std::vector<Candidate>& batch);
 
   // Collision checks through Collision Check, at most max_in_flight_ outstanding. Results of
   // `check` are in the order of `motions`; `first_free` returns the index of the first free
-  // motion (motions.size() if none), issuing ahead of it speculatively.
-  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions);
-  std::size_t first_free(const std::vector<std::pair<Config, Config>>& motions);
-  int issue(const std::pair<Config, Config>& motion);
+  // motion (motions.size() if none), issuing ahead of it speculatively. `path` (the caller's)
+  // goes with each request and continues the path of every response it had to wait for.
+  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions,
+                          CriticalPath& path);
+  std::size_t first_free(const std::vector<std::pair<Config, Config>>& motions, CriticalPath& path);
+  int issue(const std::pair<Config, Config>& motion, CriticalPath& path);
   // Waits until another response has arrived (the response thread files them by tag).
   void take_response();
   void response_thread();
@@ -81,9 +87,16 @@ class TreeRefinementModule : public TreeRefinementIf {
   std::map<std::int64_t, BatchBuffer> batches_;
   std::int64_t headers_ = 0;  // batch headers received this task
   sc_core::sc_event buffered_, task_start_, task_done_;
-  std::map<int, bool> responses_;
+  struct Response {
+    bool free = false;
+    CriticalPath path;
+  };
+  std::map<int, Response> responses_;
   sc_core::sc_event responded_, refine_queued_, refined_;
-  std::deque<Candidate*> to_refine_;
+  std::deque<std::pair<Candidate*, CriticalPath*>> to_refine_;
+  // The tree-update logic's critical path: the commits in order, and each batch start.
+  CriticalPath control_path_;
+  int credit_entry_ = 0, requests_full_ = 0, drain_entry_ = 0;  // critical-path entries
   int refining_ = 0;             // candidates of the batch queued or being refined
   sc_core::sc_mutex cost_unit_;  // the cost adders and comparators, one refiner at a time
   std::set<int> abandoned_;      // speculative checks issued past the parent, still outstanding

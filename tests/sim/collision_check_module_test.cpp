@@ -19,7 +19,7 @@ namespace {
 struct CheckBench {
   CheckBench(ModuleHarness& h, const std::string& variant)
       : module(builtin_variants().collision_check.find(variant).make("collision_check", h.ctx)),
-        extensions(h.fifo<Candidate>("extensions")),
+        extensions(h.fifo<Extension>("extensions")),
         requests(h.fifo<MotionRequest>("requests")),
         responses(h.fifo<MotionResponse>("responses")),
         jobs(h.fifo<SearchJob>("jobs")),
@@ -33,7 +33,7 @@ struct CheckBench {
     h.start_task({module.get()});
   }
   std::unique_ptr<CollisionCheckIf> module;
-  BoundedFifo<Candidate>& extensions;
+  BoundedFifo<Extension>& extensions;
   BoundedFifo<MotionRequest>& requests;
   BoundedFifo<MotionResponse>& responses;
   BoundedFifo<SearchJob>& jobs;
@@ -105,8 +105,8 @@ TEST_F(SimTest, CollisionCheckModuleRoutesExtensionsAndAnswersRequestsAsMotionFr
     SearchJob job;
     RefineMessage dropped;
     EXPECT_TRUE(h.run([&] {
-      b.extensions.write(extension(0, m.free_end));
-      b.extensions.write(extension(1, m.colliding_end));
+      b.extensions.write({extension(0, m.free_end), {}});
+      b.extensions.write({extension(1, m.colliding_end), {}});
       b.requests.write({m.start, m.colliding_end, 7});
       b.requests.write({m.start, m.free_end, 8});
       b.requests.write({m.free_end, m.start, 9});
@@ -219,7 +219,7 @@ TEST_F(SimTest, CollisionCheckModuleBruteTakesTheDocumentedTimeOnOneUnit) {
   CheckBench b(h, "brute");
   std::int64_t cycles = 0;
   EXPECT_TRUE(h.run([&] {
-    b.extensions.write(extension(0, m.free_end));
+    b.extensions.write({extension(0, m.free_end), {}});
     EXPECT_EQ(b.jobs.read().kind, SearchJob::kNeighborhood);
     cycles = h.now();
   }));

@@ -112,7 +112,7 @@ Timed time_lookups(int latency) {
   EXPECT_TRUE(h.run([&] {
     std::int64_t t0 = h.now();
     jobs.write({SearchJob::kNearest, sample, 1});
-    const Candidate extension = extensions.read();
+    const Candidate extension = extensions.read().candidate;
     out.first = h.now() - t0;
     // Again, with the MBR-tree up to date: the traversal alone (plus steering and dedup).
     index.nearest(sample.x_rand, view.visible, unused);
@@ -120,7 +120,7 @@ Timed time_lookups(int latency) {
     out.nearest_reads = static_cast<int>(index.last_traversal().size());
     t0 = h.now();
     jobs.write({SearchJob::kNearest, sample, 1});
-    EXPECT_EQ(extensions.read().nearest, extension.nearest);
+    EXPECT_EQ(extensions.read().candidate.nearest, extension.nearest);
     out.nearest = h.now() - t0 - a.neighbor_search.steer_latency - 1;
     std::vector<int> near;
     index.near(extension.x_new, view.radius, view.visible, near, unused);

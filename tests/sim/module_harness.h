@@ -188,7 +188,7 @@ struct SearchBench {
       : engine("engine", h.ctx.clock),
         module(builtin_variants().neighbor_search.find(variant).make("neighbor_search", h.ctx)),
         jobs(h.fifo<SearchJob>("jobs")),
-        extensions(h.fifo<Candidate>("extensions")),
+        extensions(h.fifo<Extension>("extensions")),
         refinement(h.fifo<RefineMessage>("refinement")) {
     module->search_jobs(jobs);
     module->extensions(extensions);
@@ -200,7 +200,7 @@ struct SearchBench {
   StubEngine engine;
   std::unique_ptr<NeighborSearchIf> module;
   BoundedFifo<SearchJob>& jobs;
-  BoundedFifo<Candidate>& extensions;
+  BoundedFifo<Extension>& extensions;
   BoundedFifo<RefineMessage>& refinement;
 };
 

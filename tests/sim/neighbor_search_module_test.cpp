@@ -100,7 +100,8 @@ TEST_F(SimTest, NeighborSearchModuleBruteSteersAndDeduplicatesAsTheKernel) {
     // the original.
     for (auto it = batch.rbegin(); it != batch.rend(); ++it)
       b.jobs.write({SearchJob::kNearest, *it, static_cast<int>(batch.size())});
-    for (std::size_t i = 0; i < want_alive.size(); ++i) got_alive.push_back(b.extensions.read());
+    for (std::size_t i = 0; i < want_alive.size(); ++i)
+      got_alive.push_back(b.extensions.read().candidate);
     for (std::size_t i = 0; i < want_dropped.size(); ++i) {
       const RefineMessage m = b.refinement.read();
       EXPECT_EQ(m.kind, RefineMessage::kDropped);
@@ -150,7 +151,7 @@ TEST_F(SimTest, NeighborSearchModuleBruteTakesTheDocumentedTimePerJob) {
   EXPECT_TRUE(h.run([&] {
     std::int64_t t0 = h.now();
     b.jobs.write({SearchJob::kNearest, sample, 1});  // a batch of one: deduplication takes 1
-    const Candidate extension = b.extensions.read();
+    const Candidate extension = b.extensions.read().candidate;
     EXPECT_EQ(h.now() - t0, lane_cycles(h, n) + ns.steer_latency + 1);
     t0 = h.now();
     b.jobs.write({SearchJob::kNeighborhood, extension, 0});
@@ -192,7 +193,7 @@ TEST_F(SimTest, NeighborSearchModuleGridUsesTheEnginesAnswersAndCandidateCounts)
     // One job alone, timed.
     std::int64_t t0 = h.now();
     b.jobs.write({SearchJob::kNearest, batch.front(), 1});
-    const Candidate single = b.extensions.read();
+    const Candidate single = b.extensions.read().candidate;
     EXPECT_EQ(h.now() - t0,
               b.engine.lookup_cycles + lane_cycles(h, b.engine.candidates) + ns.steer_latency + 1);
     EXPECT_EQ(single.nearest, b.engine.nearest_id);
@@ -200,7 +201,7 @@ TEST_F(SimTest, NeighborSearchModuleGridUsesTheEnginesAnswersAndCandidateCounts)
     for (const Candidate& c : batch)
       b.jobs.write({SearchJob::kNearest, c, static_cast<int>(batch.size())});
     for (int i = 0; i < want_alive; ++i) {
-      Candidate c = b.extensions.read();
+      Candidate c = b.extensions.read().candidate;
       got[static_cast<std::size_t>(c.index)] = c;
     }
     for (std::size_t i = static_cast<std::size_t>(want_alive); i < batch.size(); ++i) {

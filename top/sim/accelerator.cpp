@@ -80,12 +80,15 @@ Accelerator::~Accelerator() = default;
 void Accelerator::build_channels() {
   const FifoDepthsConfig& f = ctx_.arch.fifos;
   const int config_bits = ctx_.arch.max_dof * word_bits(ctx_.arch);
-  auto* go = ctx_.fifo<BatchStart>("batch_go", 1);
-  auto* jobs = ctx_.fifo<SearchJob>("search_jobs", f.search_jobs);
-  auto* extensions = ctx_.fifo<Candidate>("extensions", f.extensions);
-  auto* refine = ctx_.fifo<RefineMessage>("refinement", f.refinement);
-  auto* requests = ctx_.fifo<MotionRequest>("cc_requests", f.cc_requests);
-  auto* responses = ctx_.fifo<MotionResponse>("cc_responses", f.cc_responses);
+  // A job waiting in a channel waits for its reader's first stage: the lanes for a search job,
+  // the check-point queue (so the units) for a motion; a batch start waits for Sampling, which
+  // is its dependence on the commit that sent it.
+  auto* go = ctx_.fifo<BatchStart>("batch_go", 1, {"batch_go", "", PathKind::kDependence});
+  auto* jobs = ctx_.fifo<SearchJob>("search_jobs", f.search_jobs, {"ns_lookup"});
+  auto* extensions = ctx_.fifo<Extension>("extensions", f.extensions, {"cc_kinematics"});
+  auto* refine = ctx_.fifo<RefineMessage>("refinement", f.refinement, {"tr_refine"});
+  auto* requests = ctx_.fifo<MotionRequest>("cc_requests", f.cc_requests, {"cc_kinematics"});
+  auto* responses = ctx_.fifo<MotionResponse>("cc_responses", f.cc_responses, {"tr_refine"});
 
   sampling_->go(*go);
   sampling_->batch_header(*refine);
@@ -238,6 +241,7 @@ SimRunResult Accelerator::collect() const {
   r.tasks = results_;
   r.total_cycles = ctx_.clock.now();
   r.design = design_;
+  r.critical_path = ctx_.paths.result();
   for (const FifoProbe* f : ctx_.fifos()) r.fifos.push_back(f->stats());
   for (const UnitActivity* u : ctx_.units())
     r.units.push_back({u->name(), u->kind(), u->busy_cycles(), 1, r.total_cycles});

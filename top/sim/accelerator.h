@@ -59,6 +59,7 @@ struct SimRunResult {
   std::vector<MemoryStats> rom_banks;  // modules' read-only tables (HardwarePart::rom_reads)
   Design design;                       // what was built
   AreaResult area;                     // its area under the config's table
+  CriticalPathResult critical_path;    // where the cycles went
   std::map<std::string, OperationCounts> operations;  // of every part's actions, per module
   nlohmann::ordered_json actions;                     // every part's action counts
   double wall_seconds = 0;
