@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "models/power/power_model.h"
+#include "top/report/critical_path_report.h"
 
 namespace scalempa {
 namespace {
@@ -153,14 +154,22 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
   std::sort(close.begin(), close.end());
   Json co_binding = Json::array();
   for (const auto& c : close) co_binding.push_back(c.second);
+  // Beside what binds throughput, what sets the latency: the parts with a tenth of the critical
+  // path or more, and the efficiency against the larger of the two bounds.
+  Json path = critical_path_json(sim.critical_path);
+  const double dependence = path["dependence_bound_cycles"].get<double>();
   report["bounds"] = {{"simulated_cycles", sim.total_cycles},
                       {"compute_bound_cycles", compute_bound},
                       {"memory_bound_cycles", memory_bound},
+                      {"dependence_bound_cycles", dependence},
                       {"binding_resource", binding},
                       {"co_binding", co_binding},
+                      {"latency_critical", path["latency_critical"]},
                       {"schedule_efficiency", bound / total},
+                      {"latency_aware_efficiency", std::max(bound, dependence) / total},
                       {"compute", compute},
                       {"memory", memory}};
+  report["critical_path"] = std::move(path);
   add_area_and_power(config, workload, sim, report);
   if (budget) {
     // Over all tasks' cycles (energy) and iterations. (`s` may dangle by now: the report's
@@ -212,6 +221,7 @@ std::string run_summary_text(const Json& report) {
       o << " " << b["co_binding"][i].get<std::string>();
   }
   o << "\n";
+  if (report.contains("critical_path")) o << critical_path_text(report["critical_path"]);
   if (report.contains("host")) {
     o << std::setprecision(2) << "  host: " << report["host"]["wall_seconds"].get<double>()
       << " s, " << std::setprecision(0) << report["host"]["iterations_per_second"].get<double>()
