@@ -29,6 +29,7 @@
 #include "top/cli/child_runs.h"
 #include "top/cli/commands.h"
 #include "top/cli/resource_list.h"
+#include "top/report/critical_path_report.h"
 #include "top/report/report_compare.h"
 
 namespace scalempa {
@@ -60,6 +61,49 @@ std::string binding_mark(const Resource& r, const Json& bounds) {
     if (binds(r, name.get<std::string>())) return "with it";
   }
   return "no";
+}
+
+// The share of the baseline's critical path that counts towards `r`'s parts (its unit kinds or
+// memory; a memory's latency goes with its accesses). FIFO depths have no part of their own.
+double path_share(const Resource& r, const Json& report) {
+  std::vector<std::string> names = r.bounds;
+  const std::string latency = ".latency";
+  if (names.empty() && r.key.rfind("memories.", 0) == 0 && r.key.size() > latency.size() &&
+      r.key.compare(r.key.size() - latency.size(), latency.size(), latency) == 0) {
+    names.push_back(r.key.substr(9, r.key.size() - 9 - latency.size()) + "_memory");
+  }
+  double share = 0;
+  for (const Json& p : report["critical_path"]["parts"]) {
+    const Resource part{"", names, ""};
+    if (binds(part, p["part"].get<std::string>())) share += p["share"].get<double>();
+  }
+  return share;
+}
+
+// The largest share of the baseline's cycles one of `r`'s bounds needs (a unit kind's busy
+// cycles over its units, a memory's busiest group over its ports): halving a resource more than
+// half used doubles that past the cycles, so it must bind, whatever the critical path says.
+double used_share(const Resource& r, const Json& bounds) {
+  const double cycles = bounds["simulated_cycles"].get<double>();
+  double used = 0;
+  for (const char* group : {"compute", "memory"}) {
+    for (const auto& [name, b] : bounds[group].items()) {
+      if (binds(r, name)) used = std::max(used, b.get<double>() / cycles);
+    }
+  }
+  return used;
+}
+
+std::string latency_mark(double share) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << 100 * share << "%";
+  return share >= kLatencyCriticalShare ? "**yes** (" + o.str() + ")" : "no (" + o.str() + ")";
+}
+
+std::string latency_list(const Json& parts) {
+  std::string out;
+  for (const Json& p : parts) out += (out.empty() ? "" : ", ") + p.get<std::string>();
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace
@@ -149,13 +193,18 @@ int cmd_bench_resources(int argc, char** argv) {
   table << "Baseline `" << config << "`, " << tasks
         << (certified ? " certified tasks" : " generated tasks (not certified)") << ", success "
         << success_text(self.a) << ": " << std::fixed << std::setprecision(0) << base_cycles
-        << " cycles, binding " << binding << ", schedule efficiency " << std::setprecision(2)
-        << base["bounds"]["schedule_efficiency"].get<double>() << "\n\n"
+        << " cycles, binding " << binding << ", latency-critical "
+        << latency_list(base["bounds"]["latency_critical"]) << ", schedule efficiency "
+        << std::setprecision(2) << base["bounds"]["schedule_efficiency"].get<double>()
+        << " (latency-aware " << base["bounds"]["latency_aware_efficiency"].get<double>() << ")\n\n"
         << "Cycles against the baseline: the geometric mean over the tasks both solved of the "
            "per-task ratio, with its 95% bootstrap interval and the number of tasks.\n\n"
+        << "A resource is latency-critical when its parts hold at least " << std::setprecision(0)
+        << 100 * kLatencyCriticalShare
+        << "% of the baseline's critical path (the report's critical_path.parts).\n\n"
         << "| resource (architecture.) | value | half | cycles at half | double | cycles at "
-           "double | binding | doubling cuts cycles |\n"
-        << "| --- | ---: | ---: | ---: | ---: | ---: | --- | --- |\n";
+           "double | binding | latency-critical | doubling cuts cycles |\n"
+        << "| --- | ---: | ---: | ---: | ---: | ---: | --- | --- | --- |\n";
   Json raw = Json::array();
   auto cell = [&](std::size_t i, int value, int base_value) -> std::string {
     if (value == base_value) return "—";
@@ -173,14 +222,38 @@ int cmd_bench_resources(int argc, char** argv) {
     if (r.above_one()) return "no (more cycles)";
     return r.geomean ? "not resolved" : "no tasks both solved";
   };
+  // The rule the marks stand for: halving a resource that is neither binding nor
+  // latency-critical changes cycles by under 5%.
+  std::vector<std::string> broken;
+  std::size_t ruled = 0, broken_over_half = 0;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Point& p = points[k];
+    const std::string bind = binding_mark(p.resource, base["bounds"]);
+    const double share = path_share(p.resource, base);
     table << "| " << p.resource.key << " | " << p.value << " | " << p.half << " | "
           << cell(2 * k, p.half, p.value) << " | " << p.twice << " | "
-          << cell(2 * k + 1, p.twice, p.value) << " | " << binding_mark(p.resource, base["bounds"])
+          << cell(2 * k + 1, p.twice, p.value) << " | " << bind << " | " << latency_mark(share)
           << " | " << cuts(2 * k + 1, p.twice, p.value) << " |\n";
-    Json row = {
-        {"resource", p.resource.key}, {"value", p.value}, {"binding", binds(p.resource, binding)}};
+    if (bind == "no" && share < kLatencyCriticalShare && p.half != p.value &&
+        errors[2 * k].empty()) {
+      ++ruled;
+      const PairedRatio& r = vs[2 * k].ratio("cycles");
+      if (r.geomean && std::fabs(*r.geomean - 1) >= 0.05) {
+        const double used = used_share(p.resource, base["bounds"]);
+        std::ostringstream o;
+        o << p.resource.key << " (" << ratio_text(r) << "; " << std::setprecision(0) << 100 * used
+          << "% used)";
+        broken.push_back(o.str());
+        if (used > 0.5) ++broken_over_half;
+      }
+    }
+    Json row = {{"resource", p.resource.key},
+                {"value", p.value},
+                {"binding", binds(p.resource, binding)},
+                {"binding_mark", bind},
+                {"latency_share", share},
+                {"latency_critical", share >= kLatencyCriticalShare},
+                {"used_share", used_share(p.resource, base["bounds"])}};
     for (int side = 0; side < 2; ++side) {
       const std::size_t i = 2 * k + static_cast<std::size_t>(side);
       const char* name = side == 0 ? "half" : "double";
@@ -191,6 +264,46 @@ int cmd_bench_resources(int argc, char** argv) {
           {"error", errors[i]}};
     }
     raw.push_back(row);
+  }
+  table << "\nRule: halving a resource that is neither binding nor latency-critical changes "
+           "cycles by under 5%: ";
+  if (broken.empty()) {
+    table << "holds for all " << ruled << " such resources.\n";
+  } else {
+    table << "broken by " << broken.size() << " of " << ruled << ":";
+    for (const std::string& b : broken) table << " " << b << ";";
+    table << " " << broken_over_half << " of them more than half used (halving doubles its "
+          << "bound past the cycles: a throughput limit, not on the critical path).\n";
+  }
+  // The top entry of the critical path's stack against the first resource that doubles its
+  // part: the stack predicts a cut of at least half the entry's share while the path holds.
+  Json top = nullptr;
+  const Json& stack = base["critical_path"]["stack"];
+  if (!stack.empty()) {
+    const Json& entry = stack[0];
+    const Resource part{"", {entry["part"].get<std::string>()}, ""};
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Point& p = points[k];
+      bool matches = false;
+      for (const std::string& b : p.resource.bounds) matches = matches || binds(part, b);
+      if (!matches || !errors[2 * k + 1].empty() || p.twice == p.value) continue;
+      const PairedRatio& r = vs[2 * k + 1].ratio("cycles");
+      const double s = entry["share"].get<double>();
+      const double cut = r.geomean ? 1 - *r.geomean : 0;
+      table << std::setprecision(1)
+            << "Top critical-path entry: " << entry["resource"].get<std::string>() << " "
+            << entry["kind"].get<std::string>() << ", " << 100 * s << "% of the stack; doubling "
+            << p.resource.key << " cuts cycles by " << 100 * cut << "% (" << ratio_text(r) << "), "
+            << (cut >= s / 2 ? "at least" : "less than") << " half its share (" << 100 * s / 2
+            << "%).\n";
+      top = {{"resource", entry["resource"]},
+             {"kind", entry["kind"]},
+             {"share", s},
+             {"doubled", p.resource.key},
+             {"cut", cut},
+             {"holds", cut >= s / 2}};
+      break;
+    }
   }
   if (several) {
     const std::size_t i = runs.size() - 1;
@@ -206,7 +319,10 @@ int cmd_bench_resources(int argc, char** argv) {
                       {"success", success_json(self.a)},
                       {"baseline_cycles", base_cycles},
                       {"binding_resource", binding},
-                      {"resources", raw}};
+                      {"latency_critical", base["bounds"]["latency_critical"]},
+                      {"resources", raw},
+                      {"rule_broken_by", broken},
+                      {"top_entry", top}};
     outputs.write(args.get("--json"), doc.dump(1) + "\n");
   }
   outputs.commit();
