@@ -1,6 +1,8 @@
-// scalempa netlist CONFIG [--dot FILE] [--set key.path=value ...]: prints the design the config
-// builds, without simulating it; --dot also writes it as a Graphviz block diagram.
+// scalempa netlist CONFIG [--dot FILE [--dot-detail D]] [--set key.path=value ...]: prints the
+// design the config builds, without simulating it; --dot also writes it as a Graphviz diagram of
+// the modules, and (--dot-detail units, the default) of their lanes, units and stage buffers.
 #include <iostream>
+#include <optional>
 
 #include "models/util/input_error.h"
 #include "models/util/number_text.h"
@@ -17,6 +19,14 @@ namespace scalempa {
 int cmd_netlist(int argc, char** argv) {
   const Args args(argc, argv, 2, command_spec("netlist"));
   if (args.positional().size() != 1) throw InputError("netlist: expects one config file");
+  // Checked before the config is read: a mistake in the options writes nothing.
+  const std::optional<DotDetail> detail = dot_detail(args.get("--dot-detail", "units"));
+  if (!detail) {
+    throw InputError("--dot-detail " + quote_value(args.get("--dot-detail")) + ": expected " +
+                     "modules or units");
+  }
+  if (args.has("--dot-detail") && !args.has("--dot"))
+    throw InputError("--dot-detail: only with --dot");
   Overrides overrides;
   for (const auto& s : args.sets()) add_override(overrides, s);
   // check-config's path: what it rejects, this rejects, with the same line.
@@ -34,7 +44,7 @@ int cmd_netlist(int argc, char** argv) {
   const BuiltParts built = built_parts(d);
   const std::string text = netlist_text(title, d, d.area) + "\n" +
                            resources_text(resources(resolved, built), resolved["architecture"]);
-  if (args.has("--dot")) outputs.write(args.get("--dot"), netlist_dot(d));
+  if (args.has("--dot")) outputs.write(args.get("--dot"), netlist_dot(d, *detail));
   // The file first: a failed rename then leaves stdout empty, as for any other bad input.
   outputs.commit();
   std::cout << text;

@@ -60,12 +60,14 @@ std::vector<CommandSpec> make_specs() {
                {set_option(),
                 {"--keys", "", "", "print every key with its value, range and meaning instead"}},
                ""});
-  s.push_back(
-      {"netlist",
-       "CONFIG",
-       "print the design a config builds, without simulating it",
-       {{"--dot", "FILE", "", "also write the design as a Graphviz block diagram"}, set_option()},
-       ""});
+  s.push_back({"netlist",
+               "CONFIG",
+               "print the design a config builds, without simulating it",
+               {{"--dot", "FILE", "", "also write the design as a Graphviz block diagram"},
+                {"--dot-detail", "modules|units", "units",
+                 "with --dot: modules only, or also lanes, units and stage buffers"},
+                set_option()},
+               ""});
   s.push_back({"run",
                "CONFIG",
                "simulate the accelerator on every task and write a JSON report",

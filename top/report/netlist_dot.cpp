@@ -3,24 +3,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "top/report/dot_text.h"
+#include "top/report/netlist_dot_units.h"
+
 namespace scalempa {
 namespace {
-
-// A DOT string: names come from configs and variant registries, so nothing is assumed about them.
-std::string quoted(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      q += '\\';
-      q += c;
-    } else if (c == '\n') {
-      q += "\\n";
-    } else {
-      q += c;
-    }
-  }
-  return q + "\"";
-}
 
 std::string local(const std::string& name) {
   const auto dot = name.find('.');
@@ -44,32 +31,45 @@ std::string memory_label(const DesignDescription& d, const MemoryStats& m) {
 
 }  // namespace
 
-std::string netlist_dot(const DesignDescription& d) {
+std::optional<DotDetail> dot_detail(const std::string& value) {
+  if (value == "modules") return DotDetail::kModules;
+  if (value == "units") return DotDetail::kUnits;
+  return std::nullopt;
+}
+
+std::string netlist_dot(const DesignDescription& d, DotDetail detail) {
   std::ostringstream o;
   o << "digraph scalempa {\n"
-    << "  rankdir=LR;\n"
-    << "  node [fontname=\"Helvetica\", fontsize=10];\n"
+    << "  rankdir=LR;\n";
+  // Edges from a whole cluster (the shared distance units) need it.
+  if (detail == DotDetail::kUnits) o << "  compound=true;\n";
+  o << "  node [fontname=\"Helvetica\", fontsize=10];\n"
     << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (const PartInfo& p : d.parts) {
     if (p.family == "memory") continue;
-    o << "  " << quoted(p.name) << " [shape=box, label=" << quoted(p.name + "\n" + p.variant)
-      << "];\n";
+    if (detail == DotDetail::kUnits) {
+      module_cluster(o, d, p);
+      continue;
+    }
+    o << "  " << dot_quoted(p.name)
+      << " [shape=box, label=" << dot_quoted(p.name + "\n" + p.variant) << "];\n";
   }
   for (const MemoryStats& m : d.memories) {
-    o << "  " << quoted(local(m.name)) << " [shape=cylinder, label=" << quoted(memory_label(d, m))
-      << "];\n";
+    o << "  " << dot_quoted(local(m.name))
+      << " [shape=cylinder, label=" << dot_quoted(memory_label(d, m)) << "];\n";
   }
   for (const ChannelInfo& c : d.channels) {
     for (const std::string& w : c.writers) {
-      o << "  " << quoted(w) << " -> " << quoted(c.reader)
-        << " [label=" << quoted(c.name + " (" + std::to_string(c.depth) + ")") << "];\n";
+      o << "  " << dot_quoted(w) << " -> " << dot_quoted(c.reader)
+        << " [label=" << dot_quoted(c.name + " (" + std::to_string(c.depth) + ")") << "];\n";
     }
   }
   for (const PartInfo& p : d.parts) {
     for (const std::string& m : p.memories)
-      o << "  " << quoted(p.name) << " -> " << quoted(m) << " [style=dashed];\n";
+      o << "  " << dot_quoted(p.name) << " -> " << dot_quoted(m) << " [style=dashed];\n";
     for (const std::string& m : p.services)
-      o << "  " << quoted(p.name) << " -> " << quoted(m) << " [style=dotted, label=\"calls\"];\n";
+      o << "  " << dot_quoted(p.name) << " -> " << dot_quoted(m)
+        << " [style=dotted, label=\"calls\"];\n";
   }
   o << "}\n";
   return o.str();

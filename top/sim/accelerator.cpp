@@ -27,11 +27,20 @@ Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
   const auto& grid = variants.grid_engine.find(engine);
   const auto& collision = variants.collision_check.find(a.collision_check.variant);
   const auto& refinement = variants.tree_refinement.find(a.tree_refinement.variant);
+  // A part builds its units in its constructor; which part built each is the netlist's cluster.
+  const auto built_by = [this](const char* part) {
+    unit_owners_.resize(ctx_.units().size(), part);
+  };
   sampling_ = sampling.make("sampling", ctx_);
+  built_by("sampling");
   search_ = search.make("neighbor_search", ctx_);
+  built_by("neighbor_search");
   engine_ = grid.make("grid_search_engine", ctx_);
+  built_by("grid_search_engine");
   collision_ = collision.make("collision_check", ctx_);
+  built_by("collision_check");
   refinement_ = refinement.make("tree_refinement", ctx_);
+  built_by("tree_refinement");
   parts_info_ = {{"sampling",
                   "sampling",
                   sampling.name,

@@ -80,6 +80,8 @@ class Accelerator : public sc_core::sc_module {
   const std::vector<PartInfo>& parts() const { return parts_info_; }
   const std::vector<ChannelInfo>& channels() const { return channels_; }
   const Design& design() const { return design_; }
+  // The part (module name) that built each of context().units(), in the same order.
+  const std::vector<std::string>& unit_owners() const { return unit_owners_; }
   // Registers FIFO occupancies, unit busy flags and the tree size with a VCD file.
   void trace_signals(sc_core::sc_trace_file* file);
   // Statistics of everything, and the results of the tasks done so far.
@@ -107,6 +109,7 @@ class Accelerator : public sc_core::sc_module {
   std::vector<PortedMemory*> built_memories_;  // memories_ in memory_names() order
   std::vector<PartInfo> parts_info_;
   std::vector<ChannelInfo> channels_;
+  std::vector<std::string> unit_owners_;
   Design design_;
   std::vector<SimTaskResult> results_;
   std::unique_ptr<TaskContext> task_;

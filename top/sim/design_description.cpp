@@ -17,6 +17,9 @@ DesignDescription describe_design(const RunConfig& config, const Workload& workl
     const SimRunResult r = top.collect();
     d.fifos = r.fifos;
     d.memories = r.memories;
+    const std::vector<std::string>& owners = top.unit_owners();
+    for (std::size_t i = 0; i < r.units.size(); ++i)
+      d.units.push_back({r.units[i].name, r.units[i].kind, i < owners.size() ? owners[i] : ""});
     d.area = evaluate_area(d.design, config.architecture.tech);
   } catch (const KeyError& e) {
     throw config.origins.error(e.key(), e.problem());
