@@ -22,7 +22,7 @@ int cmd_netlist(int argc, char** argv) {
   // Checked before the config is read: a mistake in the options writes nothing.
   const std::optional<DotDetail> detail = dot_detail(args.get("--dot-detail", "units"));
   if (!detail) {
-    throw InputError("--dot-detail " + quote_value(args.get("--dot-detail")) + ": expected " +
+    throw InputError("--dot-detail " + cut_value(args.get("--dot-detail")) + ": expected " +
                      "modules or units");
   }
   if (args.has("--dot-detail") && !args.has("--dot"))
