@@ -28,10 +28,11 @@ include(GoogleTest)
 # AddressSanitizer fiber annotations, so ASan warns "ignoring requested __asan_handle_no_return"
 # and reports false stack errors, google/sanitizers#189), the trace window found empty only after
 # the simulation (its error is thrown there too: the same false report, then a stall to its
-# limit), the slow SystemC timing studies and the arm equivalence tests except rozum_default.
+# limit), the slow SystemC timing studies, the latency-critical rule's bench-resources runs (some
+# hundred simulations) and the arm equivalence tests except rozum_default.
 # TEST_FILTER needs CMake 3.22 (Debian 12 has 3.25); with an older CMake nothing is labelled.
 set(SANITIZE_MODEL_EXCLUDED
-  "Robots/GridPlannerPaths.*/viperx300:Robots/GridPlannerPaths.*/rozum:Robots/GridPlannerPaths.*/baxter:Refine/DronePlanningRuns.*/1:SweepCluster.SlurmArraysAreSplitAtMaxArraySize:SweepCluster.GnuParallelRunsTheJobListToTheLocalSweepsResults:Fuzz.HostileCommands:FullDisk.AVcdCutShortIsAnError:FullDisk.EveryOtherOutputFailsProperly:MistakeMessages.TraceWindowPastTheLastBatchWritesNothing")
+  "Robots/GridPlannerPaths.*/viperx300:Robots/GridPlannerPaths.*/rozum:Robots/GridPlannerPaths.*/baxter:Refine/DronePlanningRuns.*/1:SweepCluster.SlurmArraysAreSplitAtMaxArraySize:SweepCluster.GnuParallelRunsTheJobListToTheLocalSweepsResults:Fuzz.HostileCommands:FullDisk.AVcdCutShortIsAnError:FullDisk.EveryOtherOutputFailsProperly:MistakeMessages.TraceWindowPastTheLastBatchWritesNothing:LatencyCriticalRule.*")
 set(SANITIZE_SIM_TESTS
   SimTest.LoopOfDepthOneFifosDeadlocksAndIsReported
   SimTest.SameLoopWithDepthTwoFinishes
