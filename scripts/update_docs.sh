@@ -28,6 +28,7 @@ worked-example|README.md|cheap
 usage|docs/user-guide/commands.md|cheap
 check-config-keys|docs/user-guide/configs.md|cheap
 netlist-drone|docs/model/netlist.md|cheap
+critical-path|docs/model/critical-path.md|cheap
 serial-variant|docs/model/pipeline.md|cheap
 reexecution|docs/model/pipeline.md|cheap
 mbr-tree-neighbor-search|docs/model/prior-accelerators.md|cheap
@@ -190,6 +191,7 @@ recipe_usage() {
 }
 recipe_check-config-keys() { session docs/user-guide/configs.md check-config-keys; }
 recipe_prior-budgets() { session docs/model/prior-accelerators.md prior-budgets; }
+recipe_critical-path() { session docs/model/critical-path.md critical-path; }
 
 # The netlist of the default drone design: its first sections, then the SRAM macros and the area.
 recipe_netlist-drone() {

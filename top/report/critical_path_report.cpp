@@ -120,10 +120,13 @@ std::string critical_path_text(const Json& section) {
   o << "\n    latency-critical (>= " << std::setprecision(0) << 100 * kLatencyCriticalShare
     << "% of it):";
   if (section["latency_critical"].empty()) o << " none";
+  bool first = true;
   for (const Json& p : section["parts"]) {
     const double s = p["share"].get<double>();
     if (s < kLatencyCriticalShare) break;
-    o << " " << p["part"].get<std::string>() << " " << std::setprecision(1) << 100 * s << "%";
+    o << (first ? " " : ", ") << p["part"].get<std::string>() << " " << std::setprecision(1)
+      << 100 * s << "%";
+    first = false;
   }
   const Json& chain = section["chain"];
   o << "; " << chain["commits"].get<long long>() << " commits on it, "
