@@ -241,7 +241,7 @@ int cmd_bench_resources(int argc, char** argv) {
       if (r.geomean && std::fabs(*r.geomean - 1) >= 0.05) {
         const double used = used_share(p.resource, base["bounds"]);
         std::ostringstream o;
-        o << p.resource.key << " (" << ratio_text(r) << "; " << std::setprecision(0) << 100 * used
+        o << p.resource.key << " (" << ratio_text(r) << "; " << std::fixed << std::setprecision(0) << 100 * used
           << "% used)";
         broken.push_back(o.str());
         if (used > 0.5) ++broken_over_half;
