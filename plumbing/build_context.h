@@ -13,6 +13,7 @@
 #include "models/util/rng.h"
 #include "plumbing/bounded_fifo.h"
 #include "plumbing/clock.h"
+#include "plumbing/stage_activity.h"
 #include "plumbing/trace_recorder.h"
 #include "plumbing/unit_activity.h"
 
@@ -48,8 +49,17 @@ class BuildContext {
     return owned_units_.back().get();
   }
 
+  // A pipeline stage that records trace slices on thread `name` of `module` and is not one
+  // unit's work: its busy signal for the VCD.
+  Stage stage(const std::string& module, const std::string& name, int servers = 1) {
+    owned_stages_.push_back(std::make_unique<StageActivity>(module, name, servers));
+    stages_.push_back(owned_stages_.back().get());
+    return Stage(stages_.back());
+  }
+
   const std::vector<FifoProbe*>& fifos() const { return fifos_; }
   const std::vector<UnitActivity*>& units() const { return units_; }
+  const std::vector<StageActivity*>& stages() const { return stages_; }
 
  private:
   // MatchLib-Pacer-style backpressure, seeded per FIFO by its creation index.
@@ -63,8 +73,10 @@ class BuildContext {
 
   std::vector<FifoProbe*> fifos_;
   std::vector<UnitActivity*> units_;
+  std::vector<StageActivity*> stages_;
   std::vector<std::unique_ptr<FifoProbe>> owned_fifos_;
   std::vector<std::unique_ptr<UnitActivity>> owned_units_;
+  std::vector<std::unique_ptr<StageActivity>> owned_stages_;
 };
 
 }  // namespace scalempa

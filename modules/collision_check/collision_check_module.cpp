@@ -25,6 +25,8 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
   points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points);
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     const std::string p = "cc_unit" + std::to_string(u);
+    const std::string cc = "collision_check";
+    const Stage gathers = gather == GatherStages::kBuiltin ? ctx.stage(cc, p + ".gather") : Stage{};
     units_.push_back({ctx.fifo<Point>(p + "_gather", f.cc_gather),
                       ctx.fifo<Point>(p + "_load", f.cc_load),
                       ctx.fifo<Point>(p + "_sat", f.cc_sat),
@@ -32,8 +34,8 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
                       ctx.unit(p + ".sat", "sat"),
                       p,
                       {},
-                      p + ".gather",
-                      p + ".load",
+                      gathers,
+                      ctx.stage(cc, p + ".load"),
                       p + ".sat",
                       0});
   }
@@ -173,7 +175,8 @@ ModuleDesign CollisionCheckModule::inventory() const {
   return m;
 }
 
-void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Config& to) {
+void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Config& to,
+                                    std::int64_t batch) {
   ++task().stats.motions_checked;
   // The same points as CollisionChecker::motion_free, computed the same way.
   const int q = CollisionChecker::check_points(from, to, ctx_.planner.resolution());
@@ -189,6 +192,7 @@ void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Con
     p.q = datapath_.check_point(from, to, k, q);
     p.margin = margin;
     p.start = 0;
+    p.batch = batch;
     points_->write(std::move(p));
   }
 }
@@ -199,8 +203,9 @@ void CollisionCheckModule::extension_dispatcher() {
     const int id = next_motion_++;
     const Config from = task().kernel.tree().q(c.nearest);
     const Config to = c.x_new;
+    const std::int64_t batch = c.batch;
     motions_[id] = Motion{false, std::move(c), 0, 0, false};
-    dispatch(id, from, to);
+    dispatch(id, from, to, batch);
   }
 }
 
@@ -209,7 +214,7 @@ void CollisionCheckModule::request_dispatcher() {
     const MotionRequest r = requests->read();
     const int id = next_motion_++;
     motions_[id] = Motion{true, Candidate{}, r.tag, 0, false};
-    dispatch(id, r.from, r.to);
+    dispatch(id, r.from, r.to, r.batch);
   }
 }
 
@@ -239,8 +244,11 @@ void CollisionCheckModule::gather_stage(int unit) {
   for (;;) {
     Point p = u.to_gather->read();
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(u.gather_trace);
     gather(p, unit);
-    ctx_.trace.record("collision_check", u.gather_trace, "obstacle gather", t0, ctx_.clock.now());
+    ctx_.trace.record(p.batch, "collision_check", u.gather_trace, "obstacle gather", t0,
+                      ctx_.clock.now());
+    busy.end();
     u.to_load->write(std::move(p));
   }
 }
@@ -265,9 +273,11 @@ void CollisionCheckModule::load_stage(int unit) {
     for (const auto& c : p.candidates)
       for (int id : c) u.loads.single(0, false, id);
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(u.load_trace);
     obb_memory.access_chains(ctx_.clock, u.loads);
     after_load(p, unit);
-    ctx_.trace.record("collision_check", u.load_trace, "OBB load", t0, ctx_.clock.now());
+    ctx_.trace.record(p.batch, "collision_check", u.load_trace, "OBB load", t0, ctx_.clock.now());
+    busy.end();
     u.to_sat->write(std::move(p));
   }
 }
@@ -302,8 +312,8 @@ void CollisionCheckModule::sat_stage(int unit) {
       }
     }
     u.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
-    ctx_.trace.record("collision_check", u.sat_trace, collided ? "SAT (collision)" : "SAT (free)",
-                      t0, ctx_.clock.now());
+    ctx_.trace.record(p.batch, "collision_check", u.sat_trace,
+                      collided ? "SAT (collision)" : "SAT (free)", t0, ctx_.clock.now());
     point_done(p, collided);
   }
 }

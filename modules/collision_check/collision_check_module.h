@@ -58,6 +58,7 @@ class CollisionCheckModule : public CollisionCheckIf {
     std::vector<Obb> links;
     std::vector<std::vector<int>> candidates;  // per link
     std::int64_t start = 0;
+    std::int64_t batch = 0;  // its motion's, for the trace
   };
   // Fills point.candidates; waits for its own lookups and merging (GatherStages::kBuiltin only).
   virtual void gather(Point& point, int unit);
@@ -88,7 +89,7 @@ class CollisionCheckModule : public CollisionCheckIf {
     int remaining = 0;
     bool collided = false;
   };
-  void dispatch(int motion_id, const Config& from, const Config& to);
+  void dispatch(int motion_id, const Config& from, const Config& to, std::int64_t batch);
   void extension_dispatcher();
   void request_dispatcher();
   void kinematics_stage(int unit);
@@ -105,8 +106,10 @@ class CollisionCheckModule : public CollisionCheckIf {
     UnitActivity* sat;
     std::string name;
     AccessChains loads;  // the load stage's OBB reads, rebuilt per point
-    // The stages' trace names, built once rather than per point.
-    std::string gather_trace, load_trace, sat_trace;
+    // The stages' trace names, built once rather than per point (gather and load are no one
+    // unit's work: they carry their own busy signal).
+    Stage gather_trace, load_trace;
+    std::string sat_trace;
     std::int64_t rom_reads = 0;
   };
   static std::string rom_bank(int unit);

@@ -75,7 +75,7 @@ class GridCollisionCheck : public CollisionCheckModule {
                          {},
                          0,
                          p + ".cells",
-                         p + ".collect",
+                         ctx.stage("collision_check", p + ".collect"),
                          p + ".collector",
                          {}});
     }
@@ -166,7 +166,10 @@ class GridCollisionCheck : public CollisionCheckModule {
     // unit has its own, as each has its own collector.
     std::vector<std::uint32_t> seen;
     std::uint32_t stamp;
-    std::string cells_trace, collect_trace, collector_trace;  // built once, not per point
+    // Built once, not per point; the collect stage is no one unit's work: its own busy signal.
+    std::string cells_trace;
+    Stage collect_trace;
+    std::string collector_trace;
     std::vector<GridPoint> spare;  // done with, kept for their lists' storage (host time only)
   };
 
@@ -192,7 +195,8 @@ class GridCollisionCheck : public CollisionCheckModule {
       actions_.count(cell_, cells);
       if (obb_cell_test_) actions_.count(cell_test_, examined);
       st.cells->work(ctx_.clock, ceil_div(examined * cell_latency_, cell_lanes_));
-      ctx_.trace.record("collision_check", st.cells_trace, "obstacle cells", t0, ctx_.clock.now());
+      ctx_.trace.record(g.point.batch, "collision_check", st.cells_trace, "obstacle cells", t0,
+                        ctx_.clock.now());
       st.to_collect->write(std::move(g));
     }
   }
@@ -202,6 +206,7 @@ class GridCollisionCheck : public CollisionCheckModule {
     for (;;) {
       GridPoint g = st.to_collect->read();
       const std::int64_t t0 = ctx_.clock.now();
+      StageBusy busy(st.collect_trace);
       const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
       TaskContext& t = task();
       g.ids.resize(g.cells.size());
@@ -219,8 +224,9 @@ class GridCollisionCheck : public CollisionCheckModule {
         }
       }
       grid_memory.access_chains(ctx_.clock, st.chains);
-      ctx_.trace.record("collision_check", st.collect_trace, "obstacle addresses", t0,
-                        ctx_.clock.now());
+      ctx_.trace.record(g.point.batch, "collision_check", st.collect_trace, "obstacle addresses",
+                        t0, ctx_.clock.now());
+      busy.end();
       st.to_collector->write(std::move(g));
     }
   }
@@ -244,7 +250,7 @@ class GridCollisionCheck : public CollisionCheckModule {
       }
       actions_.count(collected_, collected);
       st.collector->work(ctx_.clock, collected);  // one ID compared per cycle
-      ctx_.trace.record("collision_check", st.collector_trace, "obstacle collector", t0,
+      ctx_.trace.record(p.batch, "collision_check", st.collector_trace, "obstacle collector", t0,
                         ctx_.clock.now());
       gather_output(unit)->write(std::move(p));
       st.spare.push_back(std::move(g));  // its cell and ID lists serve a later point

@@ -43,6 +43,7 @@ struct RefineMessage {
 struct MotionRequest {
   Config from, to;
   int tag = 0;
+  std::int64_t batch = 0;  // whose motion it is, for the trace
 };
 
 struct MotionResponse {

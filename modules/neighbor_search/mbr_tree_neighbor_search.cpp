@@ -67,6 +67,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
         static_cast<int>(ceil_div(header + fanout_ * (kIdBits + built_dof * W), tree_word));
     word_bits_ = tree_word;
     insert_unit_ = ctx.unit("ns.mbr_insert", "ns_mbr_insert");
+    insert_stage_ = ctx.stage("neighbor_search", "mbr_insert");
     const double d = dof_;
     // A box bound: q clamped into the box (2D comparisons), D differences, D squares summed, one
     // comparison with the best (or r_near). A point distance: as a distance unit's. A margin
@@ -128,7 +129,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
     TaskContext& t = task();
     const Candidate& c = job.candidate;
     const BatchView& view = t.kernel.view(c.batch);
-    catch_up(view.visible);
+    catch_up(view.visible, c.batch);
     Found f;
     f.candidates = 0;  // the leaves hold the configurations: compared during the traversal
     const bool nearest = job.kind == SearchJob::kNearest;
@@ -169,8 +170,9 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
     return ceil_div(entries * std::max(1, dof_), multipliers_);
   }
 
-  // Inserts the nodes below `visible` not yet in the MBR-tree (or waits for the lane doing so).
-  void catch_up(int visible) {
+  // Inserts the nodes below `visible` not yet in the MBR-tree (or waits for the lane doing so),
+  // for a job of `batch`.
+  void catch_up(int visible, std::int64_t batch) {
     TaskContext& t = task();
     while (ready_ < visible) {
       if (inserting_) {
@@ -184,6 +186,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
         const std::vector<int> path = ins.path, written = ins.written;
         const int splits = ins.splits;
         const std::int64_t t0 = ctx_.clock.now();
+        StageBusy busy(insert_stage_);
         std::int64_t compute = 0;
         for (int r : path) {
           tree_memory.access(ctx_.clock, 0, words(index_->leaf(r)), false, false);
@@ -205,7 +208,8 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
         for (int r : written) count += words(index_->leaf(r));
         tree_memory.access(ctx_.clock, 0, count, false, true);
         insert_unit_->add_busy(compute);
-        ctx_.trace.record("neighbor_search", "mbr_insert", "mbr insert", t0, ctx_.clock.now());
+        ctx_.trace.record(batch, "neighbor_search", insert_stage_, "mbr insert", t0,
+                          ctx_.clock.now());
         ready_ = index_->size();
       }
       inserting_ = false;
@@ -221,6 +225,7 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
   int internal_words_ = 0;
   int leaf_words_ = 0;
   UnitActivity* insert_unit_;
+  Stage insert_stage_;
   ActionCounter::Id bound_, point_, margin_;
   std::unique_ptr<MbrTreeIndex> index_;
   int ready_ = 0;  // nodes inserted and written back

@@ -17,13 +17,15 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
                       ctx.fifo<Item>(p + "_distance", f.ns_distance),
                       ctx.fifo<Item>(p + "_finish", f.ns_finish),
                       ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".steer", "ns_steer"), p,
-                      p + ".lookup", p + ".collect", p + ".distance", p + ".steer"});
+                      p + ".lookup", ctx.stage("neighbor_search", p + ".collect"),
+                      ctx.stage("neighbor_search", p + ".distance"), p + ".steer"});
   }
   chunks_ = ctx.fifo<Chunk>("ns_chunks", f.ns_chunks);
   for (int u = 0; u < ctx.arch.neighbor_search.distance_units; ++u)
     distance_units_.push_back(ctx.unit("ns_distance" + std::to_string(u), "ns_distance"));
   steered_ = ctx.fifo<SearchJob>("ns_dedup", f.ns_dedup);
   dedup_unit_ = ctx.unit("ns.dedup", "ns_dedup");
+  dedup_stage_ = ctx.stage("neighbor_search", "dedup");
   // A distance: a difference per DOF squared and summed, one comparison with the best (or r_near);
   // the candidate passes through the candidate buffer and updates the lane registers. Steering: the
   // difference, the reciprocal norm (Newton), the scaled step and the sum. Deduplication: cell
@@ -115,7 +117,7 @@ void NeighborSearchModule::lookup_stage(int lane) {
     L.lookup->busy_flag() = false;
     L.lookup->add_busy(ctx_.clock.now() - item.start);
     ctx_.trace.record(
-        "neighbor_search", L.lookup_trace,
+        item.job.candidate.batch, "neighbor_search", L.lookup_trace,
         item.job.kind == SearchJob::kNearest ? "nearest lookup" : "neighborhood lookup", item.start,
         ctx_.clock.now(), item.job.candidate.index);
     L.to_collect->write(std::move(item));
@@ -127,10 +129,12 @@ void NeighborSearchModule::collect_stage(int lane) {
   for (;;) {
     Item item = L.to_collect->read();
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(L.collect_trace);
     // Candidate configurations are independent reads: a burst.
     tree_memory.access(ctx_.clock, 0, item.found.candidates, false, false);
-    ctx_.trace.record("neighbor_search", L.collect_trace, "candidate collection", t0,
-                      ctx_.clock.now(), item.job.candidate.index);
+    ctx_.trace.record(item.job.candidate.batch, "neighbor_search", L.collect_trace,
+                      "candidate collection", t0, ctx_.clock.now(), item.job.candidate.index);
+    busy.end();
     L.to_distance->write(std::move(item));
   }
 }
@@ -141,17 +145,20 @@ void NeighborSearchModule::distance_stage(int lane) {
   for (;;) {
     Item item = L.to_distance->read();
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(L.distance_trace);
     const int n = item.found.candidates;
     // All tasks are counted before the first is queued, so a unit finishing the first cannot
     // see the job as done while the lane still queues the rest.
     L.pending = (n + chunk - 1) / chunk;
     L.ready = t0;
     for (int first = 0; first < n; first += chunk)
-      chunks_->write({lane, std::min(chunk, n - first), item.job.candidate.index});
+      chunks_->write(
+          {lane, std::min(chunk, n - first), item.job.candidate.index, item.job.candidate.batch});
     while (L.pending > 0) sc_core::wait(*L.chunks_done);
     ctx_.clock.wait(L.ready - ctx_.clock.now());  // the last results leave the pipeline
-    ctx_.trace.record("neighbor_search", L.distance_trace, "distance", t0, ctx_.clock.now(),
-                      item.job.candidate.index);
+    ctx_.trace.record(item.job.candidate.batch, "neighbor_search", L.distance_trace, "distance", t0,
+                      ctx_.clock.now(), item.job.candidate.index);
+    busy.end();
     L.to_finish->write(std::move(item));
   }
 }
@@ -166,7 +173,7 @@ void NeighborSearchModule::distance_unit(int unit) {
     const std::int64_t t0 = ctx_.clock.now();
     actions_.count(distance_, c.count);
     u->work(ctx_.clock, static_cast<std::int64_t>(c.count) * per_distance);
-    ctx_.trace.record("neighbor_search", u->name(), "distance task", t0, ctx_.clock.now(),
+    ctx_.trace.record(c.batch, "neighbor_search", u->name(), "distance task", t0, ctx_.clock.now(),
                       c.sample);
     Lane& L = lanes_[static_cast<std::size_t>(c.lane)];
     L.ready = std::max(L.ready, ctx_.clock.now() + ns.distance_pipeline);
@@ -185,7 +192,8 @@ void NeighborSearchModule::finish_stage(int lane) {
       t.kernel.steer(c, item.found.nearest);
       actions_.count(steer_);
       L.datapath->work(ctx_.clock, ctx_.arch.neighbor_search.steer_latency);
-      ctx_.trace.record("neighbor_search", L.steer_trace, "steer", t0, ctx_.clock.now(), c.index);
+      ctx_.trace.record(c.batch, "neighbor_search", L.steer_trace, "steer", t0, ctx_.clock.now(),
+                        c.index);
       steered_->write(std::move(item.job));
     } else {
       t.kernel.set_near(c, std::move(item.found.near));
@@ -224,10 +232,13 @@ void NeighborSearchModule::dedup_stage() {
     Candidate c = std::move(w->second);
     b.waiting.erase(w);
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(dedup_stage_);
     const int compared = task().kernel.deduplicate_one(b.released, b.released.size(), c);
     actions_.count(dedup_pair_, compared);
     dedup_unit_->work(ctx_.clock, std::max(1, compared));  // one cell-tag compare per pair
-    ctx_.trace.record("neighbor_search", "dedup", "deduplicate", t0, ctx_.clock.now(), c.index);
+    ctx_.trace.record(batch, "neighbor_search", dedup_stage_, "deduplicate", t0, ctx_.clock.now(),
+                      c.index);
+    busy.end();
     b.released.push_back(c);
     const bool last = ++b.next == b.size;
     if (c.alive) {

@@ -57,7 +57,8 @@ class NeighborSearchModule : public NeighborSearchIf {
   struct Chunk {
     int lane = 0;
     int count = 0;
-    int sample = 0;  // the job's sample, for the trace
+    int sample = 0;  // the job's sample and batch, for the trace
+    std::int64_t batch = 0;
   };
   struct Lane {
     BoundedFifo<Item>* to_collect;
@@ -66,8 +67,11 @@ class NeighborSearchModule : public NeighborSearchIf {
     UnitActivity* lookup;
     UnitActivity* datapath;  // steering
     std::string name;
-    // The stages' trace names, built once rather than per job.
-    std::string lookup_trace, collect_trace, distance_trace, steer_trace;
+    // The stages' trace names, built once rather than per job (collection and distance are no
+    // one unit's work: they carry their own busy signal).
+    std::string lookup_trace;
+    Stage collect_trace, distance_trace;
+    std::string steer_trace;
     // The job in the distance stage: tasks still on the units, and the cycle its last results
     // leave a unit's pipeline.
     int pending = 0;
@@ -89,6 +93,7 @@ class NeighborSearchModule : public NeighborSearchIf {
   std::map<std::int64_t, DedupBatch> dedup_;
   sc_core::sc_event dedup_arrived_;
   UnitActivity* dedup_unit_;
+  Stage dedup_stage_;
   ActionCounter::Id distance_, steer_, dedup_pair_;
 };
 

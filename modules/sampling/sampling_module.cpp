@@ -7,7 +7,9 @@
 namespace scalempa {
 
 SamplingModule::SamplingModule(sc_core::sc_module_name name, BuildContext& ctx)
-    : SamplingIf(name, ctx), unit_(ctx.unit("sampling", "sampling")) {
+    : SamplingIf(name, ctx),
+      unit_(ctx.unit("sampling", "sampling")),
+      stage_(ctx.stage("sampling", "lfsr+filter")) {
   const double dof = ctx.robot.dof();
   OperationCounts sample, pair;
   // One register update per joint and one for the goal-bias decision (each register's 16-step
@@ -48,10 +50,12 @@ void SamplingModule::run() {
     BatchStart order = go->read();
     TaskContext& t = task();
     const std::int64_t start = ctx_.clock.now();
+    StageBusy busy(stage_);
     if (!order.replay.empty()) {
       // The samples come back from the batch buffer: one cycle, no draw, no filter.
       unit_->work(ctx_.clock, 1);
-      ctx_.trace.record("sampling", "lfsr+filter", "replay", start, ctx_.clock.now());
+      ctx_.trace.record(order.batch, "sampling", stage_, "replay", start, ctx_.clock.now());
+      busy.end();
       const int size = static_cast<int>(order.replay.size());
       for (Candidate& c : order.replay)
         search_jobs->write({SearchJob::kNearest, std::move(c), size});
@@ -63,7 +67,8 @@ void SamplingModule::run() {
     actions_.count(sample_, n);
     actions_.count(filter_pair_, n * (n - 1) / 2);
     unit_->work(ctx_.clock, batch_cycles(n));
-    ctx_.trace.record("sampling", "lfsr+filter", "batch", start, ctx_.clock.now());
+    ctx_.trace.record(order.batch, "sampling", stage_, "batch", start, ctx_.clock.now());
+    busy.end();
     RefineMessage header;
     header.kind = RefineMessage::kBatch;
     header.count = static_cast<int>(batch.size());

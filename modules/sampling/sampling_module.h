@@ -29,6 +29,7 @@ class SamplingModule : public SamplingIf {
   void run();
 
   UnitActivity* unit_;
+  Stage stage_;  // the trace's lfsr+filter thread, for the VCD
   ActionCounter::Id sample_, filter_pair_;
 };
 

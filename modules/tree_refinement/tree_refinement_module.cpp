@@ -16,7 +16,11 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
       unit_(ctx.unit("tr.refine", "tr_refine")),
       commit_unit_(ctx.unit("tr.update", "tr_update")),
       validate_unit_(ctx.planner.reexecute_stale ? ctx.unit("tr.validate", "tr_validate")
-                                                 : nullptr) {
+                                                 : nullptr),
+      refine_stage_(ctx.stage("tree_refinement", "refine", std::max(1, ctx.planner.batch_size()))),
+      update_stage_(ctx.stage("tree_refinement", "tree-update")),
+      validate_stage_(ctx.planner.reexecute_stale ? ctx.stage("tree_refinement", "validate")
+                                                  : Stage{}) {
   // Cost-to-come and rewire-cost additions; the comparisons ordering parents and deciding
   // rewires (each reads a neighbour's ID and cost from the batch buffer); a descendant whose cost
   // a committed rewire changed.
@@ -106,9 +110,9 @@ RefineMessage TreeRefinementModule::next_message(BatchBuffer& b) {
   return m;
 }
 
-int TreeRefinementModule::issue(const std::pair<Config, Config>& motion) {
+int TreeRefinementModule::issue(const std::pair<Config, Config>& motion, std::int64_t batch) {
   const int tag = next_tag_++;
-  cc_requests->write({motion.first, motion.second, tag});
+  cc_requests->write({motion.first, motion.second, tag, batch});
   ++outstanding_;
   return tag;
 }
@@ -138,14 +142,14 @@ void TreeRefinementModule::refiner_thread() {
   }
 }
 
-std::vector<bool> TreeRefinementModule::check(
-    const std::vector<std::pair<Config, Config>>& motions) {
+std::vector<bool> TreeRefinementModule::check(const std::vector<std::pair<Config, Config>>& motions,
+                                              std::int64_t batch) {
   std::vector<int> tags;
   std::vector<bool> result(motions.size(), false);
   std::size_t done = 0;
   while (done < motions.size()) {
     while (tags.size() < motions.size() && outstanding_ < max_in_flight_)
-      tags.push_back(issue(motions[tags.size()]));
+      tags.push_back(issue(motions[tags.size()], batch));
     // Other refiners may hold every credit: then there is nothing of ours to look for yet.
     const auto r = done < tags.size() ? responses_.find(tags[done]) : responses_.end();
     if (r == responses_.end()) {
@@ -158,8 +162,8 @@ std::vector<bool> TreeRefinementModule::check(
   return result;
 }
 
-std::size_t TreeRefinementModule::first_free(
-    const std::vector<std::pair<Config, Config>>& motions) {
+std::size_t TreeRefinementModule::first_free(const std::vector<std::pair<Config, Config>>& motions,
+                                             std::int64_t batch) {
   std::vector<int> tags;
   std::size_t decided = 0;  // motions before it are known to collide
   while (decided < motions.size()) {
@@ -174,7 +178,7 @@ std::size_t TreeRefinementModule::first_free(
       continue;
     }
     if (tags.size() < motions.size() && outstanding_ < max_in_flight_) {
-      tags.push_back(issue(motions[tags.size()]));
+      tags.push_back(issue(motions[tags.size()], batch));
       continue;
     }
     take_response();
@@ -200,6 +204,7 @@ void TreeRefinementModule::drain_checks() {
 void TreeRefinementModule::refine(Candidate& c) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
+  StageBusy busy(refine_stage_);
   const int k = static_cast<int>(c.near.size());
   const int width = ctx_.arch.tree_refinement.cost_units;
   // Costs of X_near from the Exploration Tree Memory, cost-to-come adds, and the ordering.
@@ -219,24 +224,26 @@ void TreeRefinementModule::refine(Candidate& c) {
     if (o.known_free) break;
     motions.emplace_back(t.kernel.tree().q(o.id), c.x_new);
   }
-  t.kernel.take_parent(c, options[first_free(motions)]);
+  t.kernel.take_parent(c, options[first_free(motions, c.batch)]);
   const std::vector<int> gains = t.kernel.rewire_gains(c);
   cost_unit_.lock();
   unit_->work(ctx_.clock, 1 + (k + width - 1) / width);
   cost_unit_.unlock();
   motions.clear();
   for (int id : gains) motions.emplace_back(c.x_new, t.kernel.tree().q(id));
-  const std::vector<bool> free = check(motions);
+  const std::vector<bool> free = check(motions, c.batch);
   c.rewires.clear();
   for (std::size_t i = 0; i < gains.size(); ++i) {
     if (free[i]) c.rewires.push_back(gains[i]);
   }
-  ctx_.trace.record("tree_refinement", "refine", "parent + rewire", t0, ctx_.clock.now(), c.index);
+  ctx_.trace.record(c.batch, "tree_refinement", refine_stage_, "parent + rewire", t0,
+                    ctx_.clock.now(), c.index);
 }
 
-void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
+void TreeRefinementModule::commit(std::int64_t index, std::vector<Candidate>& batch) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
+  StageBusy busy(update_stage_);
   // The Exploration Tree Memory's writes are only booked: the node record goes in while the
   // Grid Search Engine inserts the node into the node grid (another memory), and nothing of
   // the commit reads them back. The commit ends when the last write is done.
@@ -258,10 +265,10 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
       written = std::max(written, tree_memory.reserve(ctx_.clock, 0, rewrites, false, true));
     commit_unit_->work(ctx_.clock, 1 + static_cast<std::int64_t>(c.rewires.size()));
     if (t.kernel.near_goal(c))
-      t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}})[0]);
+      t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}}, c.batch)[0]);
   }
   ctx_.clock.wait(written - ctx_.clock.now());
-  ctx_.trace.record("tree_refinement", "tree-update", "commit", t0, ctx_.clock.now());
+  ctx_.trace.record(index, "tree_refinement", update_stage_, "commit", t0, ctx_.clock.now());
 }
 
 bool TreeRefinementModule::start_batch() {
@@ -271,7 +278,7 @@ bool TreeRefinementModule::start_batch() {
   b.start = ctx_.clock.now();
   b.sat_before = t.stats.sat_tests;
   b.dist_before = t.stats.distance_evals;
-  ctx_.trace.set_context(t.task.id, t.batch_index);
+  ctx_.trace.set_task(t.task.id);
   engine->begin_batch();
   t.kernel.begin_batch();
   go->write({t.batch_index, {}});
@@ -299,6 +306,7 @@ void TreeRefinementModule::queue_refine(Candidate& c) {
 bool TreeRefinementModule::revalidate(std::int64_t batch, std::vector<Candidate>& candidates) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
+  StageBusy busy(validate_stage_);
   const int fresh = t.kernel.tree().size() - t.kernel.view(batch).visible;
   const std::int64_t checks_before = t.stats.stale_checks;
   const bool stale = t.kernel.revalidate(candidates);
@@ -308,8 +316,9 @@ bool TreeRefinementModule::revalidate(std::int64_t batch, std::vector<Candidate>
   tree_memory.access(ctx_.clock, 0, fresh, false, false);
   actions_.count(stale_check_, pairs);
   validate_unit_->work(ctx_.clock, std::max<std::int64_t>(1, pairs));
-  ctx_.trace.record("tree_refinement", "validate", stale ? "stale: replay" : "fresh", t0,
-                    ctx_.clock.now());
+  ctx_.trace.record(batch, "tree_refinement", validate_stage_, stale ? "stale: replay" : "fresh",
+                    t0, ctx_.clock.now());
+  busy.end();
   if (!stale) return false;
   engine->replay_batch(batch);
   go->write({batch, candidates});
@@ -320,7 +329,6 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
   TaskContext& t = task();
   BatchBuffer& b = batches_[batch];
   while (!b.header) sc_core::wait(buffered_);
-  ctx_.trace.set_context(t.task.id, batch);
   std::vector<Candidate> candidates(static_cast<std::size_t>(b.count));
   // With re-execution nothing is refined before the batch is known fresh.
   const bool validate = !discard && t.kernel.reexecutes();
@@ -332,7 +340,7 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
     }
   }
   while (refining_ > 0) sc_core::wait(refined_);
-  if (!discard) commit(candidates);
+  if (!discard) commit(batch, candidates);
   t.kernel.end_batch(b.drawn, b.sat_before, b.dist_before, false);
   t.batch_cycles.add(ctx_.clock.now() - b.start);
   batches_.erase(batch);

@@ -62,14 +62,16 @@ class TreeRefinementModule : public TreeRefinementIf {
   // since its view and, if stale, sends its samples through the front again. True if it did.
   bool revalidate(std::int64_t batch, std::vector<Candidate>& candidates);
   void refine(Candidate& c);
-  void commit(std::vector<Candidate>& batch);
+  void commit(std::int64_t index, std::vector<Candidate>& batch);
 
   // Collision checks through Collision Check, at most max_in_flight_ outstanding. Results of
   // `check` are in the order of `motions`; `first_free` returns the index of the first free
-  // motion (motions.size() if none), issuing ahead of it speculatively.
-  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions);
-  std::size_t first_free(const std::vector<std::pair<Config, Config>>& motions);
-  int issue(const std::pair<Config, Config>& motion);
+  // motion (motions.size() if none), issuing ahead of it speculatively. `batch`: whose motions
+  // they are, for the trace.
+  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions,
+                          std::int64_t batch);
+  std::size_t first_free(const std::vector<std::pair<Config, Config>>& motions, std::int64_t batch);
+  int issue(const std::pair<Config, Config>& motion, std::int64_t batch);
   // Waits until another response has arrived (the response thread files them by tag).
   void take_response();
   void response_thread();
@@ -93,6 +95,9 @@ class TreeRefinementModule : public TreeRefinementIf {
   UnitActivity* unit_;
   UnitActivity* commit_unit_;
   UnitActivity* validate_unit_;  // with re-execution only
+  // The trace's refine, tree-update and validate threads, for the VCD (the units above are only
+  // part of each stage's work).
+  Stage refine_stage_, update_stage_, validate_stage_;
   ActionCounter::Id cost_add_, cost_compare_, cost_update_, stale_check_ = 0;
 };
 

@@ -15,7 +15,7 @@ constexpr std::size_t kCap = 1 << 19;
 TEST(TraceBound, ATraceKeepsItsFirstEventsAndSaysItDroppedTheRest) {
   TraceRecorder full(true, TraceWindow{});
   for (std::int64_t i = 0; i < static_cast<std::int64_t>(kCap) + 1000; ++i)
-    full.record("sampling", "lane0", "draw", i, i + 1);
+    full.record(0, "sampling", "lane0", "draw", i, i + 1);
   EXPECT_EQ(full.events(), kCap);
   const nlohmann::ordered_json j = full.to_json(1000);
   ASSERT_TRUE(j.contains("otherData"));
@@ -26,7 +26,7 @@ TEST(TraceBound, ATraceKeepsItsFirstEventsAndSaysItDroppedTheRest) {
             static_cast<std::int64_t>(kCap) - 1);
 
   TraceRecorder small(true, TraceWindow{});
-  small.record("sampling", "lane0", "draw", 0, 1);
+  small.record(0, "sampling", "lane0", "draw", 0, 1);
   EXPECT_FALSE(small.to_json(1000).contains("otherData"));
 }
 
