@@ -63,10 +63,31 @@ std::int64_t PortedMemory::queue_cycles() const {
   return n;
 }
 
+std::string PortedMemory::port_signal(std::size_t group) const {
+  return std::string(basename()) + "." + groups_[group].name + ".busy";
+}
+
+void PortedMemory::trace_ports(sc_core::sc_trace_file* file) {
+  history_ = std::make_unique<PortHistory>(groups_.size());
+  traced_zero_.assign(groups_.size(), 0);
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    sc_core::sc_trace(file, traced_zero_[g], port_signal(g), vcd_bits(config_.ports));
+}
+
+std::vector<PortedMemory::PortSignal> PortedMemory::port_changes() const {
+  std::vector<PortSignal> out;
+  if (!history_) return out;
+  auto changes = history_->changes();
+  for (std::size_t g = 0; g < groups_.size(); ++g)
+    out.push_back({port_signal(g), vcd_bits(config_.ports), std::move(changes[g])});
+  return out;
+}
+
 std::int64_t PortedMemory::book(int group, std::int64_t from, std::int64_t earliest,
                                 std::int64_t address, bool write) {
   const auto g = static_cast<std::size_t>(group);
   const std::int64_t start = calendars_[g].book(from, address);
+  if (history_) history_->booked(g, start, clock_.now());
   groups_[g].queue_cycles += std::max<std::int64_t>(0, start - earliest);
   if (write) {
     ++groups_[g].writes;

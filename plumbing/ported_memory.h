@@ -20,6 +20,7 @@
 // contents port; the time is paid by the link's access transactions.
 #include <any>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@
 #include "plumbing/access_chains.h"
 #include "plumbing/clock.h"
 #include "plumbing/hardware_part.h"
+#include "plumbing/port_history.h"
 #include "plumbing/slot_calendar.h"
 
 namespace scalempa {
@@ -84,6 +86,16 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
     return groups_[static_cast<std::size_t>(group)].queue_cycles;
   }
   std::int64_t busy_port_cycles() const { return accesses(); }  // one issue cycle per access
+  // Declares each port group's busy signal, <memory>.<group>.busy (the ports issuing in a
+  // cycle), in a VCD, and keeps the history that port_changes() gives after the run. Only for a
+  // run that writes a VCD; SystemC's tracer sees a constant 0, the changes are written after.
+  void trace_ports(sc_core::sc_trace_file* file);
+  struct PortSignal {
+    std::string name;
+    int width;
+    std::vector<std::pair<std::int64_t, int>> changes;  // (cycle, ports issuing)
+  };
+  std::vector<PortSignal> port_changes() const;
   // Its ports, latency and word banks (architecture.memories.NAME, NAME its name without
   // "_memory"); the latency is timing, no hardware.
   std::vector<TunableResource> tunables() const override;
@@ -103,6 +115,7 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   // it issues after `earliest` as queueing; returns the cycle its data is back.
   std::int64_t book(int group, std::int64_t from, std::int64_t earliest, std::int64_t address,
                     bool write);
+  std::string port_signal(std::size_t group) const;  // its VCD name
   std::int64_t book_run(const AccessExtension& ext, bool write, std::int64_t arrival);
   std::int64_t book_chains(const AccessChains& chains, std::int64_t arrival);
 
@@ -111,6 +124,8 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   std::vector<BankStats> groups_;        // with each group's queue cycles
   std::vector<SlotCalendar> calendars_;  // per port group
   std::vector<int> started_;  // book_chains' chains begun per group, kept to avoid reallocating
+  std::unique_ptr<PortHistory> history_;  // with a VCD only
+  std::vector<unsigned> traced_zero_;     // what SystemC's tracer sees of each group
 };
 
 // The port groups of the hash-grid memories: the Grid Memory and the Linked Memory.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 
@@ -9,7 +11,9 @@
 #include "models/grid/hash_grid.h"
 #include "models/power/datapath_widths.h"
 #include "models/util/input_error.h"
+#include "models/util/output_files.h"
 #include "models/util/piped_file.h"
+#include "top/sim/vcd_changes.h"
 
 namespace scalempa {
 
@@ -27,11 +31,20 @@ Accelerator::Accelerator(sc_core::sc_module_name name, const RunConfig& config,
   const auto& grid = variants.grid_engine.find(engine);
   const auto& collision = variants.collision_check.find(a.collision_check.variant);
   const auto& refinement = variants.tree_refinement.find(a.tree_refinement.variant);
+  // The VCD names a unit after the module that built it: the units a module's make() added.
+  auto built_units = [this](const char* module) {
+    unit_modules_.resize(ctx_.units().size(), module);
+  };
   sampling_ = sampling.make("sampling", ctx_);
+  built_units("sampling");
   search_ = search.make("neighbor_search", ctx_);
+  built_units("neighbor_search");
   engine_ = grid.make("grid_search_engine", ctx_);
+  built_units("grid_search_engine");
   collision_ = collision.make("collision_check", ctx_);
+  built_units("collision_check");
   refinement_ = refinement.make("tree_refinement", ctx_);
+  built_units("tree_refinement");
   parts_info_ = {{"sampling",
                   "sampling",
                   sampling.name,
@@ -227,10 +240,42 @@ RunActivity Accelerator::activity_so_far() const {
 }
 
 void Accelerator::trace_signals(sc_core::sc_trace_file* file) {
-  for (FifoProbe* f : ctx_.fifos())
-    sc_core::sc_trace(file, f->occupancy(), f->stats().name + ".occupancy");
-  for (UnitActivity* u : ctx_.units()) sc_core::sc_trace(file, u->busy_flag(), u->name() + ".busy");
-  sc_core::sc_trace(file, tree_size_, "tree_size");
+  // One scheme (docs/user-guide/traces.md): <part>.<path>.<signal>, the part a module, a memory
+  // or `accelerator` (the top level's channels and state).
+  const std::string top = std::string(name()) + ".";
+  for (FifoProbe* f : ctx_.fifos()) {
+    // A FIFO's SystemC name is scalempa.<module>.<fifo>, or scalempa.<channel> at the top.
+    std::string path = f->stats().name;
+    if (path.compare(0, top.size(), top) == 0) path.erase(0, top.size());
+    if (path.find('.') == std::string::npos) path = "accelerator." + path;
+    sc_core::sc_trace(file, f->occupancy(), path + ".occupancy");
+  }
+  // Units under the names the report's units table gives them; stages that are no one unit's
+  // work under their trace thread's name.
+  for (std::size_t i = 0; i < ctx_.units().size(); ++i) {
+    UnitActivity* u = ctx_.units()[i];
+    const std::string module = i < unit_modules_.size() ? unit_modules_[i] : "accelerator";
+    sc_core::sc_trace(file, u->busy_flag(), module + "." + u->name() + ".busy");
+  }
+  for (StageActivity* s : ctx_.stages()) {
+    sc_core::sc_trace(file, s->in_service(), s->module() + "." + s->name() + ".busy",
+                      vcd_bits(s->servers()));
+  }
+  for (PortedMemory* m : built_memories_) m->trace_ports(file);
+  sc_core::sc_trace(file, tree_size_, "accelerator.tree_size");
+}
+
+std::vector<VcdSignalChanges> Accelerator::port_signals(const sc_core::sc_time& unit) const {
+  std::vector<VcdSignalChanges> out;
+  for (const PortedMemory* m : built_memories_) {
+    for (PortedMemory::PortSignal& s : m->port_changes()) {
+      VcdSignalChanges v{std::move(s.name), s.width, {}};
+      for (const auto& [cycle, value] : s.changes)
+        v.changes.emplace_back(std::llround(ctx_.clock.cycles(cycle) / unit), value);
+      out.push_back(std::move(v));
+    }
+  }
+  return out;
 }
 
 SimRunResult Accelerator::collect() const {
@@ -288,14 +333,27 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
   }
   top->on_task_done = options.on_task_done;
   top->keep_trees = options.keep_trees;
+  // What SystemC's tracer writes, before the memory ports' changes are added (vcd_changes.h):
+  // removed when the run ends, however it ends (a signal removes it as it does the outputs).
+  struct RemovedAtEnd {
+    std::string name;
+    ~RemovedAtEnd() {
+      if (!name.empty()) std::remove(name.c_str());
+    }
+  } traced;
+  std::optional<TrackedName> traced_name;
   sc_core::sc_trace_file* vcd = nullptr;
   std::optional<PipedFile> vcd_file;
+  const std::string shown_as =
+      options.vcd_shown_as.empty() ? options.vcd_path : options.vcd_shown_as;
+  const sc_core::sc_time vcd_unit(1, sc_core::SC_NS);
   if (!options.vcd_path.empty()) {
     // SystemC's tracer never checks its writes: it writes into a pipe (through a link named as
     // it wants, with ".vcd" appended), and the pipe is copied into the file with checked writes.
     const std::string link = options.vcd_path + ".pipe";
-    vcd_file.emplace(options.vcd_path, link + ".vcd",
-                     options.vcd_shown_as.empty() ? options.vcd_path : options.vcd_shown_as);
+    traced.name = options.vcd_path + ".systemc";
+    traced_name.emplace(traced.name);
+    vcd_file.emplace(traced.name, link + ".vcd", shown_as);
     vcd = sc_core::sc_create_vcd_trace_file(link.c_str());
     vcd->set_time_unit(1, sc_core::SC_NS);
     top->trace_signals(vcd);
@@ -304,6 +362,7 @@ SimRunResult simulate(const RunConfig& config, const Workload& workload, TraceRe
   if (vcd) {
     sc_core::sc_close_vcd_trace_file(vcd);
     vcd_file->finish();
+    write_vcd_with_changes(traced.name, options.vcd_path, top->port_signals(vcd_unit), shown_as);
   }
   SimRunResult r = top->collect();
   r.area = std::move(area);

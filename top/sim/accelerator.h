@@ -15,6 +15,7 @@
 #include "models/power/power_model.h"
 #include "models/workload/workload.h"
 #include "top/sim/variants.h"
+#include "top/sim/vcd_changes.h"
 
 namespace scalempa {
 
@@ -80,8 +81,12 @@ class Accelerator : public sc_core::sc_module {
   const std::vector<PartInfo>& parts() const { return parts_info_; }
   const std::vector<ChannelInfo>& channels() const { return channels_; }
   const Design& design() const { return design_; }
-  // Registers FIFO occupancies, unit busy flags and the tree size with a VCD file.
+  // Registers FIFO occupancies, unit and stage busy signals, memory port groups' busy ports and
+  // the tree size with a VCD file (before the simulation starts).
   void trace_signals(sc_core::sc_trace_file* file);
+  // The memory port groups' busy signals, to be added to the VCD after the run (trace_signals
+  // declared them), at times in `unit`s.
+  std::vector<VcdSignalChanges> port_signals(const sc_core::sc_time& unit) const;
   // Statistics of everything, and the results of the tasks done so far.
   SimRunResult collect() const;
   // The channels that block: full FIFOs with waiting writers, empty ones with waiting readers.
@@ -107,6 +112,7 @@ class Accelerator : public sc_core::sc_module {
   std::vector<PortedMemory*> built_memories_;  // memories_ in memory_names() order
   std::vector<PartInfo> parts_info_;
   std::vector<ChannelInfo> channels_;
+  std::vector<std::string> unit_modules_;  // the module that built each of ctx_.units()
   Design design_;
   std::vector<SimTaskResult> results_;
   std::unique_ptr<TaskContext> task_;
