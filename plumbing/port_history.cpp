@@ -2,29 +2,33 @@
 
 namespace scalempa {
 
+void PortHistory::settle(Group& g, std::int64_t cycle, int n) {
+  // Only changes are kept: an idle gap, or a new count of ports.
+  if (g.shown != 0 && cycle > g.last + 1) g.changes.push_back({g.last + 1, g.shown = 0});
+  if (n != g.shown) g.changes.push_back({cycle, g.shown = n});
+  g.last = cycle;
+}
+
 void PortHistory::booked(std::size_t group, std::int64_t cycle, std::int64_t now) {
-  auto& p = pending_[group];
-  ++p[cycle];
-  auto& d = done_[group];
-  while (!p.empty() && p.begin()->first < now) {
-    d.push_back(*p.begin());
-    p.erase(p.begin());
+  // A window of counts from the first cycle still bookable, as the slot calendar keeps one.
+  Group& g = groups_[group];
+  for (; g.base < now && !g.pending.empty(); ++g.base) {
+    if (g.pending.front() > 0) settle(g, g.base, g.pending.front());
+    g.pending.pop_front();
   }
+  if (g.pending.empty()) g.base = now;
+  const auto at = static_cast<std::size_t>(cycle - g.base);
+  if (at >= g.pending.size()) g.pending.resize(at + 1, 0);
+  ++g.pending[at];
 }
 
 std::vector<std::vector<std::pair<std::int64_t, int>>> PortHistory::changes() const {
-  std::vector<std::vector<std::pair<std::int64_t, int>>> out(done_.size());
-  for (std::size_t g = 0; g < done_.size(); ++g) {
-    std::vector<std::pair<std::int64_t, int>> busy = done_[g];
-    busy.insert(busy.end(), pending_[g].begin(), pending_[g].end());
-    int shown = 0;
-    std::int64_t last = -2;
-    for (const auto& [cycle, n] : busy) {
-      if (shown != 0 && cycle > last + 1) out[g].push_back({last + 1, shown = 0});  // idle gap
-      if (n != shown) out[g].push_back({cycle, shown = n});
-      last = cycle;
-    }
-    if (shown != 0) out[g].push_back({last + 1, 0});
+  std::vector<std::vector<std::pair<std::int64_t, int>>> out;
+  for (Group g : groups_) {  // a copy: the pending cycles are settled as if the run went on
+    for (std::size_t i = 0; i < g.pending.size(); ++i)
+      if (g.pending[i] > 0) settle(g, g.base + static_cast<std::int64_t>(i), g.pending[i]);
+    if (g.shown != 0) g.changes.push_back({g.last + 1, 0});
+    out.push_back(std::move(g.changes));
   }
   return out;
 }

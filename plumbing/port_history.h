@@ -6,7 +6,7 @@
 // processes woken in the same cycle, which moves cycles. Without a VCD a memory pays one null
 // test per access.
 #include <cstdint>
-#include <map>
+#include <deque>
 #include <utility>
 #include <vector>
 
@@ -21,7 +21,7 @@ inline int vcd_bits(int most) {
 
 class PortHistory {
  public:
-  explicit PortHistory(std::size_t groups) : pending_(groups), done_(groups) {}
+  explicit PortHistory(std::size_t groups) : groups_(groups) {}
 
   // An access of `group` booked to issue in `cycle` (>= now, the present cycle). Cycles before
   // now can get no more bookings: they are final, and move out of the pending map.
@@ -30,8 +30,16 @@ class PortHistory {
   std::vector<std::vector<std::pair<std::int64_t, int>>> changes() const;
 
  private:
-  std::vector<std::map<std::int64_t, int>> pending_;             // cycle -> accesses, not final
-  std::vector<std::vector<std::pair<std::int64_t, int>>> done_;  // final, in cycle order
+  struct Group {
+    std::int64_t base = 0;                              // the first cycle not yet final
+    std::deque<int> pending;                            // accesses per cycle from base on
+    std::vector<std::pair<std::int64_t, int>> changes;  // of the final cycles, in cycle order
+    int shown = 0;                                      // the value after the last change
+    std::int64_t last = -2;                             // the last final busy cycle
+  };
+  // Adds final busy cycle `cycle` with n accesses to g's changes.
+  static void settle(Group& g, std::int64_t cycle, int n);
+  std::vector<Group> groups_;
 };
 
 }  // namespace scalempa

@@ -5,7 +5,6 @@
 #include <limits>
 #include <map>
 #include <sstream>
-#include <tuple>
 
 #include "models/util/input_error.h"
 
@@ -62,26 +61,35 @@ void write_vcd_with_changes(const std::string& in, const std::string& out,
 
   // Every change, in time order (then in the order given, so the output is deterministic). A
   // run that ends before its first cycle leaves SystemC's file empty, and this one too.
-  std::vector<std::tuple<std::int64_t, std::size_t, std::string>> changes;
+  struct Change {
+    std::int64_t time;
+    std::size_t signal;
+    int value;
+  };
+  std::vector<Change> changes;
+  std::vector<const std::string*> ids(signals.size());
   for (std::size_t s = 0; s < signals.size() && !id_of.empty(); ++s) {
     const auto it = id_of.find(signals[s].name);
     if (it == id_of.end())
       throw InputError(shown_as + ": signal " + signals[s].name + " was not declared");
-    for (const auto& [time, value] : signals[s].changes)
-      changes.emplace_back(time, s, value_text(value, signals[s].width, it->second));
+    ids[s] = &it->second;
+    for (const auto& [time, value] : signals[s].changes) changes.push_back({time, s, value});
   }
   std::stable_sort(changes.begin(), changes.end(),
-                   [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+                   [](const Change& a, const Change& b) { return a.time < b.time; });
+  const auto text = [&](const Change& c) {
+    return value_text(c.value, signals[c.signal].width, *ids[c.signal]);
+  };
 
   // The body: before each of SystemC's time stamps, the changes due earlier under stamps of
   // their own; right after it, those due at that time.
   std::size_t next = 0;
   const auto emit_before = [&](std::int64_t t) {
-    while (next < changes.size() && std::get<0>(changes[next]) < t) {
-      const std::int64_t at = std::get<0>(changes[next]);
+    while (next < changes.size() && changes[next].time < t) {
+      const std::int64_t at = changes[next].time;
       dst << '#' << at << '\n';
-      for (; next < changes.size() && std::get<0>(changes[next]) == at; ++next)
-        dst << std::get<2>(changes[next]) << '\n';
+      for (; next < changes.size() && changes[next].time == at; ++next)
+        dst << text(changes[next]) << '\n';
     }
   };
   while (std::getline(src, line)) {
@@ -89,8 +97,8 @@ void write_vcd_with_changes(const std::string& in, const std::string& out,
       const std::int64_t t = std::stoll(line.substr(1));
       emit_before(t);
       dst << line << '\n';
-      for (; next < changes.size() && std::get<0>(changes[next]) == t; ++next)
-        dst << std::get<2>(changes[next]) << '\n';
+      for (; next < changes.size() && changes[next].time == t; ++next)
+        dst << text(changes[next]) << '\n';
     } else {
       dst << line << '\n';
     }
