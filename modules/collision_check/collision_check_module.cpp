@@ -27,6 +27,8 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
   points_ = ctx.fifo<Point>("cc_check_points", f.cc_check_points, {"cc_kinematics"});
   for (int u = 0; u < ctx.arch.collision_check.units; ++u) {
     const std::string p = "cc_unit" + std::to_string(u);
+    const std::string cc = "collision_check";
+    const Stage gathers = gather == GatherStages::kBuiltin ? ctx.stage(cc, p + ".gather") : Stage{};
     // (A variant's own gather stages start with cell generation: the grid's.)
     const std::string gatherer = gather == GatherStages::kVariant ? "cc_cells" : "cc_kinematics";
     units_.push_back({ctx.fifo<Point>(p + "_gather", f.cc_gather, {"cc_gather", gatherer}),
@@ -36,8 +38,8 @@ CollisionCheckModule::CollisionCheckModule(sc_core::sc_module_name name, BuildCo
                       ctx.unit(p + ".sat", "sat"),
                       p,
                       {},
-                      p + ".gather",
-                      p + ".load",
+                      gathers,
+                      ctx.stage(cc, p + ".load"),
                       p + ".sat",
                       0});
   }
@@ -181,7 +183,7 @@ ModuleDesign CollisionCheckModule::inventory() const {
 }
 
 void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Config& to,
-                                    CriticalPath& path) {
+                                    CriticalPath& path, std::int64_t batch) {
   ++task().stats.motions_checked;
   // The same points as CollisionChecker::motion_free, computed the same way.
   const int q = CollisionChecker::check_points(from, to, ctx_.planner.resolution());
@@ -198,6 +200,7 @@ void CollisionCheckModule::dispatch(int motion_id, const Config& from, const Con
     p.margin = margin;
     p.start = 0;
     p.path = path;
+    p.batch = batch;
     points_->write(std::move(p));
     path.charge(points_full_, ctx_.clock.now());  // the next point waited for this one
   }
@@ -209,8 +212,9 @@ void CollisionCheckModule::extension_dispatcher() {
     const int id = next_motion_++;
     const Config from = task().kernel.tree().q(e.candidate.nearest);
     const Config to = e.candidate.x_new;
+    const std::int64_t batch = e.candidate.batch;
     motions_[id] = Motion{false, std::move(e.candidate), 0, 0, false, {}};
-    dispatch(id, from, to, e.path);
+    dispatch(id, from, to, e.path, batch);
   }
 }
 
@@ -219,7 +223,7 @@ void CollisionCheckModule::request_dispatcher() {
     MotionRequest r = requests->read();
     const int id = next_motion_++;
     motions_[id] = Motion{true, Candidate{}, r.tag, 0, false, {}};
-    dispatch(id, r.from, r.to, r.path);
+    dispatch(id, r.from, r.to, r.path, r.batch);
   }
 }
 
@@ -252,11 +256,14 @@ void CollisionCheckModule::gather_stage(int unit) {
   for (;;) {
     Point p = u.to_gather->read();
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(u.gather_trace);
     {
-      PathScope scope(ctx_.paths, p.path, gather_entry_, &u.gather_trace);
+      PathScope scope(ctx_.paths, p.path, gather_entry_, u.gather_trace.where());
       gather(p, unit);
     }
-    ctx_.trace.record("collision_check", u.gather_trace, "obstacle gather", t0, ctx_.clock.now());
+    ctx_.trace.record(p.batch, "collision_check", u.gather_trace, "obstacle gather", t0,
+                      ctx_.clock.now());
+    busy.end();
     u.to_load->write(std::move(p));
   }
 }
@@ -281,12 +288,14 @@ void CollisionCheckModule::load_stage(int unit) {
     for (const auto& c : p.candidates)
       for (int id : c) u.loads.single(0, false, id);
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(u.load_trace);
     {
-      PathScope scope(ctx_.paths, p.path, load_entry_, &u.load_trace);
+      PathScope scope(ctx_.paths, p.path, load_entry_, u.load_trace.where());
       obb_memory.access_chains(ctx_.clock, u.loads);
       after_load(p, unit);
     }
-    ctx_.trace.record("collision_check", u.load_trace, "OBB load", t0, ctx_.clock.now());
+    ctx_.trace.record(p.batch, "collision_check", u.load_trace, "OBB load", t0, ctx_.clock.now());
+    busy.end();
     u.to_sat->write(std::move(p));
   }
 }
@@ -324,8 +333,8 @@ void CollisionCheckModule::sat_stage(int unit) {
       PathScope scope(ctx_.paths, p.path, u.sat->service_entry(), &u.sat->name());
       u.sat->work(ctx_.clock, rounds * per_test + (rounds > 0 ? cc.sat_pipeline : 0));
     }
-    ctx_.trace.record("collision_check", u.sat_trace, collided ? "SAT (collision)" : "SAT (free)",
-                      t0, ctx_.clock.now());
+    ctx_.trace.record(p.batch, "collision_check", u.sat_trace,
+                      collided ? "SAT (collision)" : "SAT (free)", t0, ctx_.clock.now());
     point_done(p, collided);
   }
 }

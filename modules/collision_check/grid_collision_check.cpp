@@ -79,7 +79,7 @@ class GridCollisionCheck : public CollisionCheckModule {
                          {},
                          0,
                          p + ".cells",
-                         p + ".collect",
+                         ctx.stage("collision_check", p + ".collect"),
                          p + ".collector",
                          {}});
     }
@@ -172,7 +172,10 @@ class GridCollisionCheck : public CollisionCheckModule {
     // unit has its own, as each has its own collector.
     std::vector<std::uint32_t> seen;
     std::uint32_t stamp;
-    std::string cells_trace, collect_trace, collector_trace;  // built once, not per point
+    // Built once, not per point; the collect stage is no one unit's work: its own busy signal.
+    std::string cells_trace;
+    Stage collect_trace;
+    std::string collector_trace;
     std::vector<GridPoint> spare;  // done with, kept for their lists' storage (host time only)
   };
 
@@ -201,7 +204,8 @@ class GridCollisionCheck : public CollisionCheckModule {
         PathScope scope(ctx_.paths, g.point.path, st.cells->service_entry(), &st.cells->name());
         st.cells->work(ctx_.clock, ceil_div(examined * cell_latency_, cell_lanes_));
       }
-      ctx_.trace.record("collision_check", st.cells_trace, "obstacle cells", t0, ctx_.clock.now());
+      ctx_.trace.record(g.point.batch, "collision_check", st.cells_trace, "obstacle cells", t0,
+                        ctx_.clock.now());
       st.to_collect->write(std::move(g));
     }
   }
@@ -211,6 +215,7 @@ class GridCollisionCheck : public CollisionCheckModule {
     for (;;) {
       GridPoint g = st.to_collect->read();
       const std::int64_t t0 = ctx_.clock.now();
+      StageBusy busy(st.collect_trace);
       const ObstacleGrid& grid = grid_memory.contents<const ObstacleGrid>();
       TaskContext& t = task();
       g.ids.resize(g.cells.size());
@@ -228,11 +233,12 @@ class GridCollisionCheck : public CollisionCheckModule {
         }
       }
       {
-        PathScope scope(ctx_.paths, g.point.path, addresses_entry_, &st.collect_trace);
+        PathScope scope(ctx_.paths, g.point.path, addresses_entry_, st.collect_trace.where());
         grid_memory.access_chains(ctx_.clock, st.chains);
       }
-      ctx_.trace.record("collision_check", st.collect_trace, "obstacle addresses", t0,
-                        ctx_.clock.now());
+      ctx_.trace.record(g.point.batch, "collision_check", st.collect_trace, "obstacle addresses",
+                        t0, ctx_.clock.now());
+      busy.end();
       st.to_collector->write(std::move(g));
     }
   }
@@ -259,7 +265,7 @@ class GridCollisionCheck : public CollisionCheckModule {
         PathScope scope(ctx_.paths, p.path, st.collector->service_entry(), &st.collector->name());
         st.collector->work(ctx_.clock, collected);  // one ID compared per cycle
       }
-      ctx_.trace.record("collision_check", st.collector_trace, "obstacle collector", t0,
+      ctx_.trace.record(p.batch, "collision_check", st.collector_trace, "obstacle collector", t0,
                         ctx_.clock.now());
       gather_output(unit)->write(std::move(p));
       st.spare.push_back(std::move(g));  // its cell and ID lists serve a later point

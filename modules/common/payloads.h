@@ -54,6 +54,7 @@ struct MotionRequest {
   Config from, to;
   int tag = 0;
   CriticalPath path;
+  std::int64_t batch = 0;  // whose motion it is, for the trace
 };
 
 struct MotionResponse {

@@ -19,13 +19,15 @@ NeighborSearchModule::NeighborSearchModule(sc_core::sc_module_name name, BuildCo
          ctx.fifo<Item>(p + "_distance", f.ns_distance, {"ns_distance_stage", "ns_distance"}),
          ctx.fifo<Item>(p + "_finish", f.ns_finish, {"ns_steer"}),
          ctx.unit(p + ".lookup", "ns_lookup"), ctx.unit(p + ".steer", "ns_steer"), p, p + ".lookup",
-         p + ".collect", p + ".distance", p + ".steer"});
+         ctx.stage("neighbor_search", p + ".collect"),
+         ctx.stage("neighbor_search", p + ".distance"), p + ".steer"});
   }
   chunks_ = ctx.fifo<Chunk>("ns_chunks", f.ns_chunks, {"ns_distance"});
   for (int u = 0; u < ctx.arch.neighbor_search.distance_units; ++u)
     distance_units_.push_back(ctx.unit("ns_distance" + std::to_string(u), "ns_distance"));
   steered_ = ctx.fifo<SearchJob>("ns_dedup", f.ns_dedup, {"ns_dedup"});
   dedup_unit_ = ctx.unit("ns.dedup", "ns_dedup");
+  dedup_stage_ = ctx.stage("neighbor_search", "dedup");
   // A distance: a difference per DOF squared and summed, one comparison with the best (or r_near);
   // the candidate passes through the candidate buffer and updates the lane registers. Steering: the
   // difference, the reciprocal norm (Newton), the scaled step and the sum. Deduplication: cell
@@ -123,7 +125,7 @@ void NeighborSearchModule::lookup_stage(int lane) {
       L.lookup->add_busy(ctx_.clock.now() - item.start);
     }
     ctx_.trace.record(
-        "neighbor_search", L.lookup_trace,
+        item.job.candidate.batch, "neighbor_search", L.lookup_trace,
         item.job.kind == SearchJob::kNearest ? "nearest lookup" : "neighborhood lookup", item.start,
         ctx_.clock.now(), item.job.candidate.index);
     L.to_collect->write(std::move(item));
@@ -135,13 +137,16 @@ void NeighborSearchModule::collect_stage(int lane) {
   for (;;) {
     Item item = L.to_collect->read();
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(L.collect_trace);
     {
-      PathScope scope(ctx_.paths, item.job.path, collect_entry_, &L.collect_trace);
+      PathScope scope(ctx_.paths, item.job.path, collect_entry_,
+                      L.collect_trace.where());
       // Candidate configurations are independent reads: a burst.
       tree_memory.access(ctx_.clock, 0, item.found.candidates, false, false);
     }
-    ctx_.trace.record("neighbor_search", L.collect_trace, "candidate collection", t0,
-                      ctx_.clock.now(), item.job.candidate.index);
+    ctx_.trace.record(item.job.candidate.batch, "neighbor_search", L.collect_trace,
+                      "candidate collection", t0, ctx_.clock.now(), item.job.candidate.index);
+    busy.end();
     L.to_distance->write(std::move(item));
   }
 }
@@ -154,6 +159,7 @@ void NeighborSearchModule::distance_stage(int lane) {
   for (;;) {
     Item item = L.to_distance->read();
     const std::int64_t t0 = ctx_.clock.now();
+    StageBusy busy(L.distance_trace);
     const int n = item.found.candidates;
     // All tasks are counted before the first is queued, so a unit finishing the first cannot
     // see the job as done while the lane still queues the rest.
@@ -161,15 +167,17 @@ void NeighborSearchModule::distance_stage(int lane) {
     L.ready = t0;
     L.last_taken = t0;
     for (int first = 0; first < n; first += chunk)
-      chunks_->write({lane, std::min(chunk, n - first), item.job.candidate.index});
+      chunks_->write(
+          {lane, std::min(chunk, n - first), item.job.candidate.index, item.job.candidate.batch});
     item.job.path.charge(chunks_full_, ctx_.clock.now());
     while (L.pending > 0) sc_core::wait(*L.chunks_done);
     ctx_.clock.wait(L.ready - ctx_.clock.now());  // the last results leave the pipeline
     // The job's time is its last task's: waiting for a unit, then on it and its pipeline.
     item.job.path.charge(units_queue, L.last_taken);
-    item.job.path.charge(units_service, ctx_.clock.now(), &L.distance_trace);
-    ctx_.trace.record("neighbor_search", L.distance_trace, "distance", t0, ctx_.clock.now(),
-                      item.job.candidate.index);
+    item.job.path.charge(units_service, ctx_.clock.now(), L.distance_trace.where());
+    ctx_.trace.record(item.job.candidate.batch, "neighbor_search", L.distance_trace, "distance", t0,
+                      ctx_.clock.now(), item.job.candidate.index);
+    busy.end();
     L.to_finish->write(std::move(item));
   }
 }
@@ -184,7 +192,7 @@ void NeighborSearchModule::distance_unit(int unit) {
     const std::int64_t t0 = ctx_.clock.now();
     actions_.count(distance_, c.count);
     u->work(ctx_.clock, static_cast<std::int64_t>(c.count) * per_distance);
-    ctx_.trace.record("neighbor_search", u->name(), "distance task", t0, ctx_.clock.now(),
+    ctx_.trace.record(c.batch, "neighbor_search", u->name(), "distance task", t0, ctx_.clock.now(),
                       c.sample);
     Lane& L = lanes_[static_cast<std::size_t>(c.lane)];
     const std::int64_t ready = ctx_.clock.now() + ns.distance_pipeline;
@@ -211,7 +219,8 @@ void NeighborSearchModule::finish_stage(int lane) {
                         &L.datapath->name());
         L.datapath->work(ctx_.clock, ctx_.arch.neighbor_search.steer_latency);
       }
-      ctx_.trace.record("neighbor_search", L.steer_trace, "steer", t0, ctx_.clock.now(), c.index);
+      ctx_.trace.record(c.batch, "neighbor_search", L.steer_trace, "steer", t0, ctx_.clock.now(),
+                        c.index);
       steered_->write(std::move(item.job));
     } else {
       t.kernel.set_near(c, std::move(item.found.near));
@@ -256,13 +265,16 @@ void NeighborSearchModule::dedup_stage() {
     // A candidate steered before an earlier one of its batch waited for that one's release.
     if (b.next > 0) e.path.follow(b.last_released);
     e.path.charge(dedup_order_, t0);
+    StageBusy busy(dedup_stage_);
     {
       PathScope scope(ctx_.paths, e.path, dedup_unit_->service_entry(), &dedup_unit_->name());
       const int compared = task().kernel.deduplicate_one(b.released, b.released.size(), c);
       actions_.count(dedup_pair_, compared);
       dedup_unit_->work(ctx_.clock, std::max(1, compared));  // one cell-tag compare per pair
     }
-    ctx_.trace.record("neighbor_search", "dedup", "deduplicate", t0, ctx_.clock.now(), c.index);
+    ctx_.trace.record(batch, "neighbor_search", dedup_stage_, "deduplicate", t0, ctx_.clock.now(),
+                      c.index);
+    busy.end();
     b.released.push_back(c);
     b.last_released = e.path;
     const bool last = ++b.next == b.size;

@@ -29,6 +29,7 @@ class SamplingModule : public SamplingIf {
   void run();
 
   UnitActivity* unit_;
+  Stage stage_;  // the trace's lfsr+filter thread, for the VCD
   ActionCounter::Id sample_, filter_pair_;
   int jobs_full_ = 0, header_full_ = 0;  // critical-path entries of its output channels
 };

@@ -16,7 +16,11 @@ TreeRefinementModule::TreeRefinementModule(sc_core::sc_module_name name, BuildCo
       unit_(ctx.unit("tr.refine", "tr_refine")),
       commit_unit_(ctx.unit("tr.update", "tr_update", PathKind::kCommit)),
       validate_unit_(ctx.planner.reexecute_stale ? ctx.unit("tr.validate", "tr_validate")
-                                                 : nullptr) {
+                                                 : nullptr),
+      refine_stage_(ctx.stage("tree_refinement", "refine", std::max(1, ctx.planner.batch_size()))),
+      update_stage_(ctx.stage("tree_refinement", "tree-update")),
+      validate_stage_(ctx.planner.reexecute_stale ? ctx.stage("tree_refinement", "validate")
+                                                  : Stage{}) {
   // Cost-to-come and rewire-cost additions; the comparisons ordering parents and deciding
   // rewires (each reads a neighbour's ID and cost from the batch buffer); a descendant whose cost
   // a committed rewire changed.
@@ -112,11 +116,12 @@ RefineMessage TreeRefinementModule::next_message(BatchBuffer& b) {
   return m;
 }
 
-int TreeRefinementModule::issue(const std::pair<Config, Config>& motion, CriticalPath& path) {
+int TreeRefinementModule::issue(const std::pair<Config, Config>& motion, CriticalPath& path,
+                                std::int64_t batch) {
   const int tag = next_tag_++;
   // Time since the path last moved went waiting for a credit.
   path.charge(credit_entry_, ctx_.clock.now());
-  cc_requests->write({motion.first, motion.second, tag, path});
+  cc_requests->write({motion.first, motion.second, tag, path, batch});
   path.charge(requests_full_, ctx_.clock.now());
   ++outstanding_;
   return tag;
@@ -151,13 +156,13 @@ void TreeRefinementModule::refiner_thread() {
 }
 
 std::vector<bool> TreeRefinementModule::check(const std::vector<std::pair<Config, Config>>& motions,
-                                              CriticalPath& path) {
+                                              CriticalPath& path, std::int64_t batch) {
   std::vector<int> tags;
   std::vector<bool> result(motions.size(), false);
   std::size_t done = 0;
   while (done < motions.size()) {
     while (tags.size() < motions.size() && outstanding_ < max_in_flight_)
-      tags.push_back(issue(motions[tags.size()], path));
+      tags.push_back(issue(motions[tags.size()], path, batch));
     // Other refiners may hold every credit: then there is nothing of ours to look for yet.
     const auto r = done < tags.size() ? responses_.find(tags[done]) : responses_.end();
     if (r == responses_.end()) {
@@ -172,7 +177,7 @@ std::vector<bool> TreeRefinementModule::check(const std::vector<std::pair<Config
 }
 
 std::size_t TreeRefinementModule::first_free(const std::vector<std::pair<Config, Config>>& motions,
-                                             CriticalPath& path) {
+                                             CriticalPath& path, std::int64_t batch) {
   std::vector<int> tags;
   std::size_t decided = 0;  // motions before it are known to collide
   while (decided < motions.size()) {
@@ -188,7 +193,7 @@ std::size_t TreeRefinementModule::first_free(const std::vector<std::pair<Config,
       continue;
     }
     if (tags.size() < motions.size() && outstanding_ < max_in_flight_) {
-      tags.push_back(issue(motions[tags.size()], path));
+      tags.push_back(issue(motions[tags.size()], path, batch));
       continue;
     }
     take_response();
@@ -214,6 +219,7 @@ void TreeRefinementModule::drain_checks() {
 void TreeRefinementModule::refine(Candidate& c, CriticalPath& path) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
+  StageBusy busy(refine_stage_);
   const int k = static_cast<int>(c.near.size());
   const int width = ctx_.arch.tree_refinement.cost_units;
   // Costs of X_near from the Exploration Tree Memory, cost-to-come adds, and the ordering.
@@ -233,24 +239,26 @@ void TreeRefinementModule::refine(Candidate& c, CriticalPath& path) {
     if (o.known_free) break;
     motions.emplace_back(t.kernel.tree().q(o.id), c.x_new);
   }
-  t.kernel.take_parent(c, options[first_free(motions, path)]);
+  t.kernel.take_parent(c, options[first_free(motions, path, c.batch)]);
   const std::vector<int> gains = t.kernel.rewire_gains(c);
   cost_unit_.lock();
   unit_->work(ctx_.clock, 1 + (k + width - 1) / width);
   cost_unit_.unlock();
   motions.clear();
   for (int id : gains) motions.emplace_back(c.x_new, t.kernel.tree().q(id));
-  const std::vector<bool> free = check(motions, path);
+  const std::vector<bool> free = check(motions, path, c.batch);
   c.rewires.clear();
   for (std::size_t i = 0; i < gains.size(); ++i) {
     if (free[i]) c.rewires.push_back(gains[i]);
   }
-  ctx_.trace.record("tree_refinement", "refine", "parent + rewire", t0, ctx_.clock.now(), c.index);
+  ctx_.trace.record(c.batch, "tree_refinement", refine_stage_, "parent + rewire", t0,
+                    ctx_.clock.now(), c.index);
 }
 
-void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
+void TreeRefinementModule::commit(std::int64_t index, std::vector<Candidate>& batch) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
+  StageBusy busy(update_stage_);
   // The Exploration Tree Memory's writes are only booked: the node record goes in while the
   // Grid Search Engine inserts the node into the node grid (another memory), and nothing of
   // the commit reads them back. The commit ends when the last write is done.
@@ -279,11 +287,12 @@ void TreeRefinementModule::commit(std::vector<Candidate>& batch) {
     if (rewrites > 0) book_write(rewrites);
     commit_unit_->work(ctx_.clock, 1 + static_cast<std::int64_t>(c.rewires.size()));
     if (t.kernel.near_goal(c))
-      t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}}, control_path_)[0]);
+      t.kernel.connect_goal(
+          c, check({{c.x_new, t.kernel.task().goal}}, control_path_, c.batch)[0]);
   }
   ctx_.clock.wait(written - ctx_.clock.now());
   if (written > t0) tree_memory.charge(ctx_.clock, last_write);
-  ctx_.trace.record("tree_refinement", "tree-update", "commit", t0, ctx_.clock.now());
+  ctx_.trace.record(index, "tree_refinement", update_stage_, "commit", t0, ctx_.clock.now());
 }
 
 bool TreeRefinementModule::start_batch() {
@@ -293,7 +302,7 @@ bool TreeRefinementModule::start_batch() {
   b.start = ctx_.clock.now();
   b.sat_before = t.stats.sat_tests;
   b.dist_before = t.stats.distance_evals;
-  ctx_.trace.set_context(t.task.id, t.batch_index);
+  ctx_.trace.set_task(t.task.id);
   engine->begin_batch();
   t.kernel.begin_batch();
   // The batch's front continues the path of the commit that let it start.
@@ -326,6 +335,7 @@ void TreeRefinementModule::queue_refine(Candidate& c, CriticalPath& path) {
 bool TreeRefinementModule::revalidate(std::int64_t batch, std::vector<Candidate>& candidates) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
+  StageBusy busy(validate_stage_);
   const int fresh = t.kernel.tree().size() - t.kernel.view(batch).visible;
   const std::int64_t checks_before = t.stats.stale_checks;
   const bool stale = t.kernel.revalidate(candidates);
@@ -335,8 +345,9 @@ bool TreeRefinementModule::revalidate(std::int64_t batch, std::vector<Candidate>
   tree_memory.access(ctx_.clock, 0, fresh, false, false);
   actions_.count(stale_check_, pairs);
   validate_unit_->work(ctx_.clock, std::max<std::int64_t>(1, pairs));
-  ctx_.trace.record("tree_refinement", "validate", stale ? "stale: replay" : "fresh", t0,
-                    ctx_.clock.now());
+  ctx_.trace.record(batch, "tree_refinement", validate_stage_, stale ? "stale: replay" : "fresh",
+                    t0, ctx_.clock.now());
+  busy.end();
   if (!stale) return false;
   engine->replay_batch(batch);
   BatchStart replay{batch, candidates, control_path_};
@@ -349,7 +360,6 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
   TaskContext& t = task();
   BatchBuffer& b = batches_[batch];
   while (!b.header) sc_core::wait(buffered_);
-  ctx_.trace.set_context(t.task.id, batch);
   std::vector<Candidate> candidates(static_cast<std::size_t>(b.count));
   std::vector<CriticalPath> paths(static_cast<std::size_t>(b.count));
   // The commit waits for every message of the batch, the header included.
@@ -372,7 +382,7 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
   }
   while (refining_ > 0) sc_core::wait(refined_);
   wait_for_all();
-  if (!discard) commit(candidates);
+  if (!discard) commit(batch, candidates);
   ctx_.paths.committed(t.task.id, batch, control_path_, ctx_.trace.in_window(t.task.id, batch));
   // Hops are logged for the batches whose records the trace window keeps: this path leads to
   // the next commit and, through the batch started now, to the one D later.

@@ -15,6 +15,7 @@
 #include "models/power/power_model.h"
 #include "models/workload/workload.h"
 #include "top/sim/variants.h"
+#include "top/sim/vcd_changes.h"
 
 namespace scalempa {
 
@@ -85,6 +86,9 @@ class Accelerator : public sc_core::sc_module {
   const std::vector<std::string>& unit_owners() const { return unit_owners_; }
   // Registers FIFO occupancies, unit busy flags and the tree size with a VCD file.
   void trace_signals(sc_core::sc_trace_file* file);
+  // The memory port groups' busy signals, to be added to the VCD after the run (trace_signals
+  // declared them), at times in `unit`s.
+  std::vector<VcdSignalChanges> port_signals(const sc_core::sc_time& unit) const;
   // Statistics of everything, and the results of the tasks done so far.
   SimRunResult collect() const;
   // The channels that block: full FIFOs with waiting writers, empty ones with waiting readers.
