@@ -102,6 +102,8 @@ class CriticalPath {
   }
 
   std::int64_t at() const { return at_; }
+  // Where the stage holding the job records its trace slices (null if nowhere).
+  const std::string* stage_where() const { return stage_where_; }
   std::int64_t begin() const { return begin_; }
   std::int64_t origin() const { return origin_; }
   std::int64_t total() const;  // the stack's cycles: at() - begin()

@@ -11,6 +11,8 @@ namespace {
 
 // Commits further back than this are no batch's origin (speculation_depth is far smaller).
 constexpr std::int64_t kRecentCommits = 256;
+// Batch records kept at most (a trace without a window would keep one per batch of the run).
+constexpr std::size_t kMaxRecords = 1 << 14;
 
 const void* current_process() {
   return sc_core::sc_get_current_process_b();
@@ -107,7 +109,7 @@ void CriticalPathBook::committed(int task, std::int64_t batch, CriticalPath& pat
   if (origins_.size() <= static_cast<std::size_t>(batch))
     origins_.resize(static_cast<std::size_t>(batch) + 1, -1);
   origins_[static_cast<std::size_t>(batch)] = path.origin();
-  if (keep) {
+  if (keep && records_.size() < kMaxRecords) {
     const auto o = recent_.find(path.origin());
     const CriticalPath* from = o == recent_.end() ? nullptr : &o->second;
     BatchPathRecord r;

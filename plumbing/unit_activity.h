@@ -25,12 +25,14 @@ class UnitActivity {
   void work(const Clock& clock, std::int64_t cycles) {
     if (cycles <= 0) return;
     CriticalPath* path = book_ ? book_->current() : nullptr;
-    if (path) path->charge(queue_, clock.now(), &name_);
+    // Hops name the stage's trace thread where it has one, else this unit.
+    const std::string* where = path && path->stage_where() ? path->stage_where() : &name_;
+    if (path) path->charge(queue_, clock.now(), where);
     busy_flag_ = true;
     busy_cycles_ += cycles;
     clock.wait(cycles);
     busy_flag_ = false;
-    if (path) path->charge(service_, clock.now(), &name_);
+    if (path) path->charge(service_, clock.now(), where);
   }
   // The job in hand spent the time since its last charge on this unit's work (a unit whose
   // wait the caller does itself).

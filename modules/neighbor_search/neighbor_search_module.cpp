@@ -139,8 +139,7 @@ void NeighborSearchModule::collect_stage(int lane) {
     const std::int64_t t0 = ctx_.clock.now();
     StageBusy busy(L.collect_trace);
     {
-      PathScope scope(ctx_.paths, item.job.path, collect_entry_,
-                      L.collect_trace.where());
+      PathScope scope(ctx_.paths, item.job.path, collect_entry_, L.collect_trace.where());
       // Candidate configurations are independent reads: a burst.
       tree_memory.access(ctx_.clock, 0, item.found.candidates, false, false);
     }
@@ -267,7 +266,7 @@ void NeighborSearchModule::dedup_stage() {
     e.path.charge(dedup_order_, t0);
     StageBusy busy(dedup_stage_);
     {
-      PathScope scope(ctx_.paths, e.path, dedup_unit_->service_entry(), &dedup_unit_->name());
+      PathScope scope(ctx_.paths, e.path, dedup_unit_->service_entry(), dedup_stage_.where());
       const int compared = task().kernel.deduplicate_one(b.released, b.released.size(), c);
       actions_.count(dedup_pair_, compared);
       dedup_unit_->work(ctx_.clock, std::max(1, compared));  // one cell-tag compare per pair

@@ -53,7 +53,7 @@ void SamplingModule::run() {
     TaskContext& t = task();
     const std::int64_t start = ctx_.clock.now();
     // The batch's jobs continue the path of the commit that started it.
-    PathScope scope(ctx_.paths, order.path, unit_->service_entry(), &unit_->name());
+    PathScope scope(ctx_.paths, order.path, unit_->service_entry(), stage_.where());
     StageBusy busy(stage_);
     if (!order.replay.empty()) {
       // The samples come back from the batch buffer: one cycle, no draw, no filter.

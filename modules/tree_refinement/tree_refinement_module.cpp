@@ -147,7 +147,7 @@ void TreeRefinementModule::refiner_thread() {
     const auto [c, path] = to_refine_.front();
     to_refine_.pop_front();
     {
-      PathScope scope(ctx_.paths, *path, unit_->service_entry(), &unit_->name());
+      PathScope scope(ctx_.paths, *path, unit_->service_entry(), refine_stage_.where());
       refine(*c, *path);
     }
     --refining_;
@@ -287,12 +287,17 @@ void TreeRefinementModule::commit(std::int64_t index, std::vector<Candidate>& ba
     if (rewrites > 0) book_write(rewrites);
     commit_unit_->work(ctx_.clock, 1 + static_cast<std::int64_t>(c.rewires.size()));
     if (t.kernel.near_goal(c))
-      t.kernel.connect_goal(
-          c, check({{c.x_new, t.kernel.task().goal}}, control_path_, c.batch)[0]);
+      t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}}, control_path_, c.batch)[0]);
   }
   ctx_.clock.wait(written - ctx_.clock.now());
   if (written > t0) tree_memory.charge(ctx_.clock, last_write);
   ctx_.trace.record(index, "tree_refinement", update_stage_, "commit", t0, ctx_.clock.now());
+}
+
+bool TreeRefinementModule::window_ahead(std::int64_t batch) const {
+  for (std::int64_t b = batch; b < batch + kLoggedAhead; ++b)
+    if (ctx_.trace.in_window(task().task.id, b)) return true;
+  return false;
 }
 
 bool TreeRefinementModule::start_batch() {
@@ -385,10 +390,8 @@ void TreeRefinementModule::back(std::int64_t batch, bool discard) {
   if (!discard) commit(batch, candidates);
   ctx_.paths.committed(t.task.id, batch, control_path_, ctx_.trace.in_window(t.task.id, batch));
   // Hops are logged for the batches whose records the trace window keeps: this path leads to
-  // the next commit and, through the batch started now, to the one D later.
-  const int depth = t.kernel.speculation_depth();
-  control_path_.log_hops(ctx_.trace.in_window(t.task.id, batch + 1) ||
-                         ctx_.trace.in_window(t.task.id, batch + depth));
+  // the next commits (a queue a later job waited in may hand it on further than D batches).
+  control_path_.log_hops(window_ahead(batch + 1));
   t.kernel.end_batch(b.drawn, b.sat_before, b.dist_before, false);
   t.batch_cycles.add(ctx_.clock.now() - b.start);
   batches_.erase(batch);
@@ -400,11 +403,9 @@ void TreeRefinementModule::control_thread() {
     TaskContext& t = task();
     control_path_.start(ctx_.clock.now());
     const int depth = t.kernel.speculation_depth();
-    bool log = false;
-    for (int k = 0; k < depth; ++k) log = log || ctx_.trace.in_window(t.task.id, k);
-    control_path_.log_hops(log);
+    control_path_.log_hops(window_ahead(0));
     PathScope scope(ctx_.paths, control_path_, commit_unit_->service_entry(),
-                    &commit_unit_->name());
+                    update_stage_.where());
     // The root goes into the node grid first (unless a memory already ended the task).
     if (!t.kernel.finished() && !engine->insert(0)) t.kernel.report_memory_full();
     while (t.batch_index < depth && start_batch()) {

@@ -49,6 +49,10 @@ class TreeRefinementModule : public TreeRefinementIf {
 
   void input_thread();
   void control_thread();
+  // Whether a batch from `batch` to kLoggedAhead later is in the trace window: the control
+  // path then logs its hops, for the records and flow arrows of those batches.
+  bool window_ahead(std::int64_t batch) const;
+  static constexpr std::int64_t kLoggedAhead = 16;
   // Starts the next batch unless the kernel is finished; false if it did not.
   bool start_batch();
   // The back of batch `batch` (refine and commit), or, after a full memory, its discard (its
@@ -73,8 +77,8 @@ class TreeRefinementModule : public TreeRefinementIf {
   // motion (motions.size() if none), issuing ahead of it speculatively. `path` (the caller's)
   // goes with each request and continues the path of every response it had to wait for;
   // `batch`: whose motions they are, for the trace.
-  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions,
-                          CriticalPath& path, std::int64_t batch);
+  std::vector<bool> check(const std::vector<std::pair<Config, Config>>& motions, CriticalPath& path,
+                          std::int64_t batch);
   std::size_t first_free(const std::vector<std::pair<Config, Config>>& motions, CriticalPath& path,
                          std::int64_t batch);
   int issue(const std::pair<Config, Config>& motion, CriticalPath& path, std::int64_t batch);

@@ -114,6 +114,45 @@ TEST_F(SimTest, BatchSharesChainBackFromTheLastCommit) {
   EXPECT_GT(sim.critical_path.chain.after_dependence, 0);
 }
 
+TEST_F(SimTest, EveryWindowedBatchDrawsItsChainAsFlowArrows) {
+  const RunConfig config = load_config("drone", {}, 1);
+  const Workload workload = make_workload(config);
+  TraceRecorder trace(true, TraceWindow{0, 10, 14});
+  const SimRunResult sim = run_sim(config, workload, &trace);
+  ASSERT_FALSE(sim.deadlock);
+  const auto json = trace.to_json(config.architecture.clock_mhz);
+  std::map<std::int64_t, std::vector<const nlohmann::ordered_json*>> chains;
+  std::map<std::pair<int, int>, std::vector<std::pair<double, double>>> slices;
+  for (const auto& e : json["traceEvents"]) {
+    if (e.value("cat", "") == "critical_path") chains[e["args"]["batch"]].push_back(&e);
+    if (e["ph"] == "X")
+      slices[{e["pid"], e["tid"]}].emplace_back(e["ts"].get<double>(),
+                                                e["ts"].get<double>() + e["dur"].get<double>());
+  }
+  // One chain per batch of the window, from a start through steps to a finish, forward in time,
+  // each point on a thread that has a slice around it (a stage or unit the path went through).
+  ASSERT_EQ(chains.size(), 5u);
+  for (const auto& [batch, points] : chains) {
+    EXPECT_GE(batch, 10);
+    EXPECT_LE(batch, 14);
+    ASSERT_GE(points.size(), 2u);
+    EXPECT_EQ((*points.front())["ph"], "s");
+    EXPECT_EQ((*points.back())["ph"], "f");
+    double ts = -1;
+    int covered = 0;
+    for (const auto* p : points) {
+      EXPECT_GE((*p)["ts"].get<double>(), ts);
+      ts = (*p)["ts"].get<double>();
+      for (const auto& [a, b] : slices[{(*p)["pid"], (*p)["tid"]}])
+        if (a <= ts + 1e-9 && ts <= b + 1e-9) {
+          ++covered;
+          break;
+        }
+    }
+    EXPECT_GT(covered, 0) << "batch " << batch;
+  }
+}
+
 TEST_F(SimTest, AFasterResourceTakesItsShareOffThePath) {
   // Doubling the Exploration Tree Memory's ports (the drone's binding memory) shortens the
   // path's time in that memory, and the stack still sums to the (fewer) cycles.

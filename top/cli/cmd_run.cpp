@@ -140,6 +140,7 @@ int cmd_run(int argc, char** argv) {
                           : "";
   ReportOptions report_options;
   report_options.include_wall_time = !args.has("--no-wall-time");
+  report_options.batch_paths = args.has("--trace-window");
   const auto report = run_report(config, workload, sim, report_options);
   if (args.has("--trace")) {
     const auto trace_json = trace.to_json(config.architecture.clock_mhz);

@@ -24,6 +24,9 @@ namespace scalempa {
 
 struct ReportOptions {
   bool include_wall_time = true;
+  // The run report's critical_path.batches: each windowed batch's share of the path (run
+  // --trace-window asks for them; a whole-run trace would make them as long as the run).
+  bool batch_paths = false;
 };
 
 nlohmann::ordered_json task_json(const PlanResult& r, const ReportOptions& options);

@@ -157,6 +157,7 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
   // Beside what binds throughput, what sets the latency: the parts with a tenth of the critical
   // path or more, and the efficiency against the larger of the two bounds.
   Json path = critical_path_json(sim.critical_path);
+  if (!options.batch_paths) path.erase("batches");
   const double dependence = path["dependence_bound_cycles"].get<double>();
   report["bounds"] = {{"simulated_cycles", sim.total_cycles},
                       {"compute_bound_cycles", compute_bound},

@@ -219,8 +219,29 @@ void Accelerator::control() {
     results_.push_back(std::move(r));
     if (on_task_done) on_task_done(static_cast<int>(results_.size()));
   }
+  trace_critical_chains();
   finished_ = true;
   sc_core::sc_stop();
+}
+
+void Accelerator::trace_critical_chains() const {
+  // A hop names the unit or stage thread it was charged on (memories and FIFOs draw no slice):
+  // the module that built it is the trace's process.
+  std::map<const std::string*, std::string> module_of;
+  for (const StageActivity* s : ctx_.stages()) module_of[&s->name()] = s->module();
+  for (std::size_t i = 0; i < ctx_.units().size() && i < unit_owners_.size(); ++i)
+    module_of[&ctx_.units()[i]->name()] = unit_owners_[i];
+  for (const BatchPathRecord& r : ctx_.paths.batch_records()) {
+    std::vector<TraceFlowPoint> chain;
+    const std::string* last = nullptr;
+    for (const CriticalPath::Hop& h : r.hops) {
+      const auto m = h.where ? module_of.find(h.where) : module_of.end();
+      if (m == module_of.end() || h.where == last) continue;
+      chain.push_back({m->second, *h.where, h.start});
+      last = h.where;
+    }
+    ctx_.trace.flow(r.task, r.batch, chain);
+  }
 }
 
 RunActivity Accelerator::activity_so_far() const {

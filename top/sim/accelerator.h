@@ -98,6 +98,9 @@ class Accelerator : public sc_core::sc_module {
   void build_channels();
   void build_memories();
   void control();
+  // Gives the trace each windowed batch's critical chain, as flow arrows between the slices of
+  // the stages and units it went through.
+  void trace_critical_chains() const;
   // Every module and memory with its name, in task-start order.
   std::vector<std::pair<std::string, HardwarePart*>> all_parts() const;
   // Everything counted so far, over all tasks.
