@@ -26,12 +26,6 @@ const char* to_string(PathKind kind) {
   return "?";
 }
 
-std::int64_t CriticalPath::total() const {
-  std::int64_t n = 0;
-  for (std::int64_t c : cycles_) n += c;
-  return n;
-}
-
 void CriticalPath::add_to(std::vector<std::int64_t>& stack) const {
   if (stack.size() < cycles_.size()) stack.resize(cycles_.size(), 0);
   for (std::size_t e = 0; e < cycles_.size(); ++e) stack[e] += cycles_[e];

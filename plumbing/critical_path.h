@@ -93,7 +93,6 @@ class CriticalPath {
     replaying_ = on;
     replay_entry_ = entry;
   }
-  bool replaying() const { return replaying_; }
   void set_origin(std::int64_t batch) { origin_ = batch; }
   // Logs hops from now on (a batch inside the trace window), forgetting earlier ones.
   void log_hops(bool on) {
@@ -106,7 +105,6 @@ class CriticalPath {
   const std::string* stage_where() const { return stage_where_; }
   std::int64_t begin() const { return begin_; }
   std::int64_t origin() const { return origin_; }
-  std::int64_t total() const;  // the stack's cycles: at() - begin()
   // Cycles by entry (an entry past the end has none).
   const std::vector<std::int64_t>& cycles() const { return cycles_; }
   const std::vector<Hop>& hops() const { return hops_; }

@@ -159,10 +159,4 @@ CriticalPathResult CriticalPathBook::result() const {
   return r;
 }
 
-std::int64_t CriticalPathBook::run_cycles() const {
-  std::int64_t n = 0;
-  for (std::int64_t c : run_) n += c;
-  return n;
-}
-
 }  // namespace scalempa

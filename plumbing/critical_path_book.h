@@ -67,9 +67,6 @@ class CriticalPathBook {
   // The task ended along `path`: its stack joins the run's, its chain is walked.
   void task_done(const CriticalPath& path);
 
-  const std::vector<std::int64_t>& run_stack() const { return run_; }
-  std::int64_t run_cycles() const;
-  const ChainCounts& chain() const { return chain_; }
   const std::vector<BatchPathRecord>& batch_records() const { return records_; }
   CriticalPathResult result() const;
 
