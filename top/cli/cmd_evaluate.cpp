@@ -26,6 +26,7 @@
 #include "top/cli/args.h"
 #include "top/cli/child_runs.h"
 #include "top/cli/commands.h"
+#include "top/evaluate/claims_ledger.h"
 #include "top/evaluate/evaluate_plan.h"
 #include "top/evaluate/evaluate_report.h"
 #include "top/evaluate/evaluate_summary.h"
@@ -109,7 +110,7 @@ int cmd_evaluate(int argc, char** argv) {
   fs::create_directories(fs::path(dir) / "tasks");
   // The database may go into DIR, but not over a file or into a folder the evaluation writes.
   OutputFiles outputs;
-  for (const char* name : {"evaluate.json", "report.md"})
+  for (const char* name : {"evaluate.json", "report.md", "claims.md"})
     outputs.input("the evaluation's", (fs::path(dir) / name).string());
   for (const char* name : {"tasks", "figures"})
     outputs.input_folder("the evaluation's", (fs::path(dir) / name).string());
@@ -152,11 +153,16 @@ int cmd_evaluate(int argc, char** argv) {
   Json evaluation = summarize_evaluation(dir, settings, parts, static_cast<int>(k));
   compare_with_paper(evaluation);
   evaluation["timing"] = timing;
+  const std::vector<Claim> claims = evaluation_claims(evaluation);
+  evaluation["claims"] = claims_json(claims);
   write_file_atomically((fs::path(dir) / "evaluate.json").string(), evaluation.dump(1) + "\n");
   write_file_atomically((fs::path(dir) / "report.md").string(),
                         evaluation_report_markdown(evaluation));
+  write_file_atomically((fs::path(dir) / "claims.md").string(),
+                        claims_markdown(claims, static_cast<int>(k)));
   std::cout << "evaluate: " << parts.size() << " parts in " << seconds_since(start) << " s\n"
-            << "  report: " << dir << "/report.md\n  numbers: " << dir << "/evaluate.json\n";
+            << "  report: " << dir << "/report.md\n  claims: " << dir << "/claims.md\n"
+            << "  numbers: " << dir << "/evaluate.json\n";
   if (args.has("--ompl-db")) {
     std::vector<std::string> dirs;
     for (const EvalPart& part : parts) dirs.push_back((fs::path(dir) / part.name).string());

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "models/util/input_error.h"
+#include "top/evaluate/evaluate_study.h"
 
 namespace scalempa {
 namespace {
@@ -17,21 +18,15 @@ constexpr DroneSetting kDroneSettings[] = {{40, 10}, {80, 20}, {160, 40}, {320, 
 constexpr int kArmObstacles[] = {5, 10, 15, 20, 25};
 constexpr const char* kRobots[] = {"drone", "viperx300", "rozum", "baxter"};
 
+}  // namespace
+
 std::string config_of(const std::string& configs, const std::string& robot) {
   return (fs::path(configs) / (robot + ".yaml")).string();
 }
 
-// A zipped sweep over the given settings with `studied` values per setting (one point per
-// setting and value), `keys` set to the value's columns.
-struct Study {
-  std::vector<std::string> keys;
-  std::vector<std::vector<std::string>> values;  // per value: one per key
-  std::vector<std::string> names;                // per value: its row label
-};
-
 EvalPart zipped_part(const std::string& name, const std::vector<EvalSetting>& settings,
-                     const std::string& configs, const Study& study, bool middle_only,
-                     const std::string& command = "run", const std::string& planner = "") {
+                     const std::string& configs, const StudiedValues& study, bool middle_only,
+                     const std::string& command, const std::string& planner) {
   EvalPart part;
   part.name = name;
   SweepSpec& spec = part.spec;
@@ -58,8 +53,8 @@ EvalPart zipped_part(const std::string& name, const std::vector<EvalSetting>& se
   return part;
 }
 
-Study single_key(const std::string& key, const std::vector<std::string>& values) {
-  Study s;
+StudiedValues single_key(const std::string& key, const std::vector<std::string>& values) {
+  StudiedValues s;
   s.keys = {key};
   for (const std::string& v : values) {
     s.values.push_back({v});
@@ -68,14 +63,17 @@ Study single_key(const std::string& key, const std::vector<std::string>& values)
   return s;
 }
 
-}  // namespace
-
 const std::vector<std::string>& evaluation_part_names() {
   static const std::vector<std::string> names = {
       "accelerator",     "moped",           "racod",     "cpu-tree", "cpu-tree-brute",
       "cpu-grid",        "cpu-grid-serial", "cpu-ompl",  "ablation", "multires",
       "dse-parallelism", "dse-memory",      "dse-levels"};
-  return names;
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> out = names;
+    for (const EvalStudy& s : evaluation_studies()) out.push_back(s.name);
+    return out;
+  }();
+  return all;
 }
 
 const std::vector<AblationConfig>& ablation_configs() {
@@ -144,7 +142,7 @@ std::vector<EvalPart> evaluation_parts(const std::vector<EvalSetting>& settings,
     } else if (name.rfind("cpu-", 0) == 0) {
       out.push_back(zipped_part(name, settings, configs, {}, false, "plan", name.substr(4)));
     } else if (name == "ablation") {
-      Study s;
+      StudiedValues s;
       s.keys = {"architecture.tree_refinement.variant", "architecture.neighbor_search.variant",
                 "architecture.collision_check.variant"};
       for (const AblationConfig& c : ablation_configs()) {
@@ -169,6 +167,15 @@ std::vector<EvalPart> evaluation_parts(const std::vector<EvalSetting>& settings,
       out.push_back(zipped_part(name, settings, configs,
                                 single_key("planner.node_grid.levels", {"1", "2", "3", "4", "5"}),
                                 true));
+    }
+  }
+  for (const EvalStudy& study : evaluation_studies()) {
+    bool wanted = parts.empty();
+    for (const std::string& p : parts) wanted = wanted || p == study.name;
+    if (!wanted) continue;
+    for (EvalPart& part : study.parts(settings, configs)) {
+      part.study = study.name;
+      out.push_back(std::move(part));
     }
   }
   return out;

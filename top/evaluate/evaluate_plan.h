@@ -41,18 +41,40 @@ struct EvalRow {
 };
 
 struct EvalPart {
-  std::string name;  // the folder under DIR, as listed above
+  std::string name;   // the folder under DIR, as listed above
+  std::string study;  // the study it belongs to (evaluate_study.h); empty for the paper's parts
   SweepSpec spec;
   std::vector<EvalRow> rows;  // row i labels point i
 };
 
-// The parts named in `parts` (every part if it is empty), in the order listed above. Run configs
-// come from `configs` (ROBOT.yaml). Throws InputError for an unknown part name.
+// The parts named in `parts` (every part if it is empty), in the order listed above, then the
+// parts of the studies named (evaluate_study.h). Run configs come from `configs` (ROBOT.yaml).
+// Throws InputError for an unknown part or study name.
 std::vector<EvalPart> evaluation_parts(const std::vector<EvalSetting>& settings,
                                        const std::string& configs,
                                        const std::vector<std::string>& parts);
 
-// Every part name, in order.
+// The values a study sets per point: `keys`, and per value one string per key and a row label.
+struct StudiedValues {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> values;  // per value: one per key
+  std::vector<std::string> names;                // per value: its row label
+};
+
+// A zipped sweep `name` of `command` (with `planner` for `plan`) over `settings` (only their
+// middle ones with `middle_only`), one point per setting and studied value, the point's config
+// configs/ROBOT.yaml and its tasks the setting's certified file.
+EvalPart zipped_part(const std::string& name, const std::vector<EvalSetting>& settings,
+                     const std::string& configs, const StudiedValues& study, bool middle_only,
+                     const std::string& command = "run", const std::string& planner = "");
+
+// One key set to each of `values` (the row labels).
+StudiedValues single_key(const std::string& key, const std::vector<std::string>& values);
+
+// configs/ROBOT.yaml.
+std::string config_of(const std::string& configs, const std::string& robot);
+
+// Every part name, in order, then every study's name.
 const std::vector<std::string>& evaluation_part_names();
 
 // The ablation's configurations: name and the three variants (tree refinement, neighbor

@@ -8,26 +8,12 @@
 #include <sstream>
 #include <vector>
 
+#include "top/evaluate/claims_ledger.h"
+#include "top/evaluate/markdown_table.h"
+
 namespace scalempa {
 namespace {
 using Json = nlohmann::ordered_json;
-
-std::string num(double x, int digits = 3) {
-  if (std::isnan(x)) return "—";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
-
-std::string cell(const Json& j, int digits = 3) {
-  if (j.is_number()) return num(j.get<double>(), digits);
-  if (j.is_boolean()) return j.get<bool>() ? "on" : "off";
-  if (j.is_string()) return j.get<std::string>();
-  // A 95% interval.
-  if (j.is_array() && j.size() == 2 && j[0].is_number() && j[1].is_number())
-    return "[" + num(j[0].get<double>(), digits) + ", " + num(j[1].get<double>(), digits) + "]";
-  return "—";
-}
 
 // The values of `field` over the rows that match, skipping nulls.
 std::vector<double> values(const Json& rows, const std::string& field,
@@ -304,21 +290,7 @@ void compare_studies(const Json& e, Comparison& c) {
 }
 
 void table(std::ostringstream& md, const Json& rows, const std::vector<std::string>& fields) {
-  if (!rows.is_array() || rows.empty()) {
-    md << "(not run)\n\n";
-    return;
-  }
-  md << "|";
-  for (const std::string& f : fields) md << " " << f << " |";
-  md << "\n|";
-  for (std::size_t i = 0; i < fields.size(); ++i) md << (i < 2 ? " --- |" : " ---: |");
-  md << "\n";
-  for (const Json& r : rows) {
-    md << "|";
-    for (const std::string& f : fields) md << " " << cell(r.value(f, Json())) << " |";
-    md << "\n";
-  }
-  md << "\n";
+  md << markdown_table(rows, fields);
 }
 
 }  // namespace
@@ -438,6 +410,8 @@ std::string evaluation_report_markdown(const Json& e) {
          "load_factor", "latency_ms_mean", "area_mm2"});
   md << "## Grid levels\n\n";
   table(md, e["dse_levels"], {"robot", "setting", "levels", "latency_ms_mean"});
+  for (const EvalStudy& study : evaluation_studies())
+    if (study.markdown) md << study.markdown(e);
   return md.str();
 }
 

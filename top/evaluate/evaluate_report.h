@@ -8,8 +8,8 @@
 // probe depth within a factor of 2; area, power, multipliers, adders, SRAM and the ablation's
 // factors within 20%; a share or rate within 5 percentage points or a quarter of the paper's
 // value, whichever is more; a range is met when ours lies inside the paper's range widened by the
-// same rule at both ends; an optimum is met when ours is the paper's choice. A number we could not measure (its part did not
-// run) is marked "not run".
+// same rule at both ends; an optimum is met when ours is the paper's choice. A number we could not
+// measure (its part did not run) is marked "not run".
 #include <string>
 
 #include <nlohmann/json.hpp>

@@ -9,6 +9,8 @@
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
 #include "models/util/json_bounds.h"
+#include "top/evaluate/evaluate_study.h"
+#include "top/evaluate/report_fields.h"
 #include "top/report/report_compare.h"
 #include "top/sweep/sweep_dir.h"
 
@@ -16,52 +18,6 @@ namespace scalempa {
 namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-// The number at `path` in `j`, or null.
-Json at(const Json& j, std::initializer_list<const char*> path) {
-  const Json* p = &j;
-  for (const char* k : path) {
-    if (!p->is_object() || !p->contains(k)) return nullptr;
-    p = &(*p)[k];
-  }
-  return p->is_number() || p->is_boolean() ? *p : Json(nullptr);
-}
-
-const StatTable<PlanStats>& plan_stats() {
-  return PlanStats::table();
-}
-
-// The planning statistic `d` in the report's `stats` (`field`: of a distribution's summary), as
-// its declaration places it, or null.
-Json stat_at(const Json& r, const StatDecl<PlanStats>& d, const char* field = nullptr) {
-  const Json* p = r.is_object() && r.contains("stats") ? &r["stats"] : nullptr;
-  std::vector<std::string> path = d.path();
-  if (field) path.push_back(field);
-  for (const std::string& k : path) {
-    if (!p || !p->is_object() || !p->contains(k)) return nullptr;
-    p = &(*p)[k];
-  }
-  return p->is_number() || p->is_boolean() ? *p : Json(nullptr);
-}
-
-// The mean of tasks[i][field] over the tasks that have it as a number, or null.
-Json task_mean(const Json& report, const char* field) {
-  if (!report.is_object() || !report.contains("tasks")) return nullptr;
-  double sum = 0;
-  int n = 0;
-  for (const Json& t : report["tasks"]) {
-    if (t.contains(field) && t[field].is_number()) {
-      sum += t[field].get<double>();
-      ++n;
-    }
-  }
-  return n > 0 ? Json(sum / n) : Json(nullptr);
-}
-
-Json ratio(const Json& a, const Json& b) {
-  if (!a.is_number() || !b.is_number() || b.get<double>() == 0) return nullptr;
-  return a.get<double>() / b.get<double>();
-}
 
 // The robot's DOF from the report's resolved config: a drone translates (3), an arm has a joint
 // each; 0 without a report.
@@ -134,30 +90,6 @@ Json prior_row(const EvalRow& row, const std::string& design, const Json& r) {
   o["design"] = design;
   o["multipliers"] = at(r, {"area", "multipliers"});
   return o;
-}
-
-// B against A, paired task by task (top/report/report_compare.h), or nothing when either did
-// not run or they are not reports of the same tasks.
-std::optional<ReportComparison> paired(const Json& a, const Json& b) {
-  if (!a.is_object() || !b.is_object()) return std::nullopt;
-  try {
-    return compare_reports(a, b, "A", "B");
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
-}
-
-// The geometric-mean ratio of `measure` times `scale` (null without one), and its interval.
-Json geomean(const std::optional<ReportComparison>& c, const char* measure, double scale = 1) {
-  if (!c || !c->has(measure) || !c->ratio(measure).geomean) return nullptr;
-  return *c->ratio(measure).geomean * scale;
-}
-Json ci95(const std::optional<ReportComparison>& c, const char* measure, double scale = 1) {
-  if (!c || !c->has(measure) || !c->ratio(measure).ci95) return nullptr;
-  return Json::array({c->ratio(measure).ci95->lo * scale, c->ratio(measure).ci95->hi * scale});
-}
-Json both_solved(const std::optional<ReportComparison>& c) {
-  return c ? Json(c->both_solved) : Json(nullptr);
 }
 
 using SettingKey = std::pair<std::string, std::string>;  // robot, setting
@@ -277,6 +209,7 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
   std::map<std::string, Json> ablation_baseline;  // by robot
   std::map<SettingKey, Json> multires;            // by (robot, "true"/"false")
   for (const EvalPart& part : parts) {
+    if (!part.study.empty()) continue;  // a study gathers its own parts, below
     const std::vector<Json> reports = part_reports(dir, part);
     for (std::size_t i = 0; i < reports.size(); ++i) {
       const EvalRow& row = part.rows[i];
@@ -367,6 +300,13 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
     o["latency_ratio_to_off"] = geomean(c, "latency_ms");
     o["latency_ratio_to_off_ci95"] = ci95(c, "latency_ms");
     o["both_solved"] = both_solved(c);
+  }
+  // The studies read the sections above (the default design's rows among them).
+  for (const EvalStudy& study : evaluation_studies()) {
+    std::vector<EvalPart> own;
+    for (const EvalPart& part : parts)
+      if (part.study == study.name) own.push_back(part);
+    if (!own.empty()) study.summarize(dir, own, e);
   }
   return e;
 }

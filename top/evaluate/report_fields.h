@@ -1,0 +1,42 @@
+#pragma once
+// Reading numbers out of point reports (a `run` or `plan` report's JSON) for evaluate.json: every
+// part and study gathers its rows with these, so a missing or failed point reads as null.
+#include <initializer_list>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "models/planning/plan_stats.h"
+#include "top/report/report_compare.h"
+
+namespace scalempa {
+
+// The number (or boolean) at `path` in `j`, or null.
+nlohmann::ordered_json at(const nlohmann::ordered_json& j, std::initializer_list<const char*> path);
+
+// The planning statistic `d` in the report's `stats` (`field`: of a distribution's summary), as
+// its declaration places it, or null.
+nlohmann::ordered_json stat_at(const nlohmann::ordered_json& r, const StatDecl<PlanStats>& d,
+                               const char* field = nullptr);
+const StatTable<PlanStats>& plan_stats();
+
+// The mean of tasks[i][field] over the tasks that have it as a number, or null.
+nlohmann::ordered_json task_mean(const nlohmann::ordered_json& report, const char* field);
+
+// a / b, or null when either is not a number or b is 0.
+nlohmann::ordered_json ratio(const nlohmann::ordered_json& a, const nlohmann::ordered_json& b);
+
+// B against A, paired task by task (report_compare.h), or nothing when either did not run or they
+// are not reports of the same tasks.
+std::optional<ReportComparison> paired(const nlohmann::ordered_json& a,
+                                       const nlohmann::ordered_json& b);
+
+// The geometric-mean ratio of `measure` times `scale` (null without one), its 95% interval, and
+// the tasks both solved.
+nlohmann::ordered_json geomean(const std::optional<ReportComparison>& c, const char* measure,
+                               double scale = 1);
+nlohmann::ordered_json ci95(const std::optional<ReportComparison>& c, const char* measure,
+                            double scale = 1);
+nlohmann::ordered_json both_solved(const std::optional<ReportComparison>& c);
+
+}  // namespace scalempa

@@ -1,0 +1,12 @@
+#include "top/evaluate/evaluate_study.h"
+
+namespace scalempa {
+
+// Each study is defined in its own file (top/evaluate/study_*.cpp).
+
+const std::vector<EvalStudy>& evaluation_studies() {
+  static const std::vector<EvalStudy> studies = {};
+  return studies;
+}
+
+}  // namespace scalempa
