@@ -37,6 +37,7 @@ std::vector<std::string> child_argv(const SweepSpec& spec, const std::vector<std
     argv.push_back("--planner");
     argv.push_back(spec.planner.empty() ? "grid" : spec.planner);
   }
+  argv.insert(argv.end(), spec.flags.begin(), spec.flags.end());
   if (!files.tasks.empty()) {
     argv.push_back("--tasks");
     argv.push_back(fs::absolute(files.tasks).string());
@@ -65,6 +66,7 @@ std::string resolved_identity(const SweepSpec& spec, const std::vector<std::stri
   std::string id = "command\n" + spec.command + "\nplanner\n" +
                    (spec.command == "plan" ? (spec.planner.empty() ? "grid" : spec.planner) : "") +
                    "\nconfig\n" + resolved_config_json(config).dump() + "\ntasks\n";
+  for (const std::string& flag : spec.flags) id = "flag\n" + flag + "\n" + id;
   // The tasks the child plans: the --tasks file, else the one the config names (else the
   // config's workload section, already part of the config).
   const std::string& tasks = files.tasks.empty() ? config.workload.tasks_file : files.tasks;

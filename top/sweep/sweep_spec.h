@@ -42,6 +42,9 @@ struct SweepSpec {
   std::string command = "run";
   std::string planner;  // with command plan; empty means grid
   std::string tasks;    // optional task file
+  // Flags of the command every point passes (e.g. plan's --nn-check); set by evaluate's parts,
+  // not by sweep files. Part of each point's key.
+  std::vector<std::string> flags;
   std::vector<std::pair<std::string, std::string>> sets;
   std::string mode = "cross";
   std::vector<SweepAxis> axes;
