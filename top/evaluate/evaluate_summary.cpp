@@ -9,7 +9,9 @@
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
 #include "models/util/json_bounds.h"
+#include "top/evaluate/evaluate_pooled.h"
 #include "top/evaluate/evaluate_study.h"
+#include "top/evaluate/path_modules.h"
 #include "top/evaluate/report_fields.h"
 #include "top/report/report_compare.h"
 #include "top/sweep/sweep_dir.h"
@@ -91,8 +93,6 @@ Json prior_row(const EvalRow& row, const std::string& design, const Json& r) {
   o["multipliers"] = at(r, {"area", "multipliers"});
   return o;
 }
-
-using SettingKey = std::pair<std::string, std::string>;  // robot, setting
 
 // ScaleMPA over each prior row of the same setting, paired over the tasks both solved: speed-up
 // (the prior design's latency over ScaleMPA's, per task), area efficiency (plans/s/mm^2: the
@@ -204,10 +204,12 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
     e[key] = Json::array();
   e["breakdown"] = Json::object();
 
-  std::map<SettingKey, Json> scalempa, prior;     // prior: by ("robot/design", setting)
-  std::map<SettingKey, Json> cpu;                 // by ("robot/planner", setting)
-  std::map<std::string, Json> ablation_baseline;  // by robot
-  std::map<SettingKey, Json> multires;            // by (robot, "true"/"false")
+  std::map<SettingKey, Json> scalempa, prior;             // prior: by ("robot/design", setting)
+  std::map<SettingKey, Json> cpu;                         // by ("robot/planner", setting)
+  std::map<std::string, Json> ablation_baseline;          // by robot
+  std::map<SettingKey, Json> ablation;                    // by (robot, config)
+  std::map<SettingKey, Json> multires;                    // by (robot, "true"/"false")
+  std::map<std::string, std::map<SettingKey, Json>> dse;  // by part, then (robot, value)
   for (const EvalPart& part : parts) {
     if (!part.study.empty()) continue;  // a study gathers its own parts, below
     const std::vector<Json> reports = part_reports(dir, part);
@@ -243,6 +245,7 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
       } else if (part.name == "ablation") {
         // The speed-up over the baseline: the baseline's latency over this one's, per task.
         if (row.value == "baseline") ablation_baseline[row.robot] = r;
+        ablation[{row.robot, row.value}] = r;
         const auto it = ablation_baseline.find(row.robot);
         const auto c = it != ablation_baseline.end() ? paired(r, it->second) : std::nullopt;
         Json o = base_row(row);
@@ -251,6 +254,13 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
         o["speedup"] = geomean(c, "latency_ms");
         o["speedup_ci95"] = ci95(c, "latency_ms");
         o["both_solved"] = both_solved(c);
+        // What the speed-up is made of: cycles per iteration and iterations (baseline over this),
+        // and where this design's critical path lies, by module.
+        o["speedup_per_iteration"] = geomean(c, "cycles_per_iteration");
+        o["speedup_per_iteration_ci95"] = ci95(c, "cycles_per_iteration");
+        o["iterations_ratio"] = geomean(c, "iterations");
+        o["iterations_ratio_ci95"] = ci95(c, "iterations");
+        o["path_shares"] = path_shares_by_module(r);
         e["ablation"].push_back(o);
       } else if (part.name == "multires") {
         Json o = base_row(row);
@@ -260,7 +270,9 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
         o["grid_hit_rate"] = stat_at(r, plan_stats().at("grid_hit_rate"));
         o["visited_cells_mean"] = stat_at(r, plan_stats().of(&PlanStats::visited_cells), "mean");
         e["multires"].push_back(o);
-      } else if (part.name == "dse-parallelism") {
+      }
+      if (part.name.rfind("dse-", 0) == 0) dse[part.name][{row.robot, row.value}] = r;
+      if (part.name == "dse-parallelism") {
         Json o = base_row(row);
         o["parallelism"] = std::stoi(row.value);
         o["latency_ms_mean"] = latency;
@@ -300,6 +312,34 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
     o["latency_ratio_to_off"] = geomean(c, "latency_ms");
     o["latency_ratio_to_off_ci95"] = ci95(c, "latency_ms");
     o["both_solved"] = both_solved(c);
+  }
+  add_pooled_ratios(e, {scalempa, prior, cpu, ablation, multires});
+  // Each design-space point against its robot's reference point (the paper's choice, or the
+  // smallest memory), paired per task: this point's energy and latency over the reference's.
+  const std::pair<const char*, const char*> references[] = {
+      {"dse-parallelism", "2"}, {"dse-levels", "3"}, {"dse-memory", "256"}};
+  for (const auto& [name, reference] : references) {
+    std::string section = std::string(name);
+    section[3] = '_';
+    const auto& reports = dse[name];
+    for (Json& o : e[section]) {
+      const std::string robot = o["robot"].get<std::string>();
+      const std::string value = o[name == std::string("dse-parallelism") ? "parallelism"
+                                  : name == std::string("dse-levels")    ? "levels"
+                                                                         : "entries"]
+                                    .dump();
+      const auto self = reports.find({robot, value});
+      const auto ref = reports.find({robot, reference});
+      const auto c = self != reports.end() && ref != reports.end()
+                         ? paired(ref->second, self->second)
+                         : std::nullopt;
+      o["reference"] = std::stoi(reference);
+      o["energy_ratio_to_reference"] = geomean(c, "energy_uj");
+      o["energy_ratio_to_reference_ci95"] = ci95(c, "energy_uj");
+      o["latency_ratio_to_reference"] = geomean(c, "latency_ms");
+      o["latency_ratio_to_reference_ci95"] = ci95(c, "latency_ms");
+      o["both_solved"] = both_solved(c);
+    }
   }
   // The studies read the sections above (the default design's rows among them).
   for (const EvalStudy& study : evaluation_studies()) {

@@ -1,5 +1,8 @@
 #include "top/evaluate/report_fields.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include "models/util/input_error.h"
 
 namespace scalempa {
@@ -68,6 +71,44 @@ Json ci95(const std::optional<ReportComparison>& c, const char* measure, double 
 
 Json both_solved(const std::optional<ReportComparison>& c) {
   return c ? Json(c->both_solved) : Json(nullptr);
+}
+
+PairedRatio pooled_ratio(const std::vector<ReportPair>& pairs, const std::string& measure,
+                         const std::string& measure_b, bool per_iteration) {
+  const std::string& mb = measure_b.empty() ? measure : measure_b;
+  // The task's value of `m`, per iteration when asked; NaN when it has none.
+  auto value = [per_iteration](const Json& t, const std::string& m) -> double {
+    if (!t.contains(m) || !t[m].is_number()) return NAN;
+    const double v = t[m].get<double>();
+    if (!per_iteration) return v;
+    const double it = t.value("iterations", 0.0);
+    return it > 0 ? v / it : NAN;
+  };
+  std::vector<double> a, b;
+  for (const auto& [ra, rb] : pairs) {
+    if (!paired(ra, rb)) continue;  // not run, or not the same tasks
+    const Json& ta = ra["tasks"];
+    const Json& tb = rb["tasks"];
+    for (std::size_t i = 0; i < ta.size() && i < tb.size(); ++i) {
+      if (!ta[i].value("success", false) || !tb[i].value("success", false)) continue;
+      const double x = value(ta[i], measure), y = value(tb[i], mb);
+      if (std::isnan(x) || std::isnan(y)) continue;
+      a.push_back(x);
+      b.push_back(y);
+    }
+  }
+  return paired_ratio(a, b);
+}
+
+std::string ratio_claim_text(const PairedRatio& r, const std::string& unit) {
+  if (!r.geomean) return "not run";
+  char text[128];
+  if (r.ci95)
+    std::snprintf(text, sizeof text, "%.3g%s [%.3g, %.3g], n %d", *r.geomean, unit.c_str(),
+                  r.ci95->lo, r.ci95->hi, r.n);
+  else
+    std::snprintf(text, sizeof text, "%.3g%s, n %d", *r.geomean, unit.c_str(), r.n);
+  return text;
 }
 
 }  // namespace scalempa

@@ -3,6 +3,9 @@
 // part and study gathers its rows with these, so a missing or failed point reads as null.
 #include <initializer_list>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -38,5 +41,17 @@ nlohmann::ordered_json geomean(const std::optional<ReportComparison>& c, const c
 nlohmann::ordered_json ci95(const std::optional<ReportComparison>& c, const char* measure,
                             double scale = 1);
 nlohmann::ordered_json both_solved(const std::optional<ReportComparison>& c);
+
+// B against A over several pairs of reports of the same tasks (one per setting or robot), pooled
+// task by task: the geometric mean of the per-task ratio of B's `measure_b` over A's `measure`
+// (task fields, e.g. latency_ms; `measure_b` empty: the same), divided by the task's iterations
+// with `per_iteration`, over every task both solved, with its 95% bootstrap interval. A pair
+// that did not run, or is not of the same tasks, is left out.
+using ReportPair = std::pair<nlohmann::ordered_json, nlohmann::ordered_json>;
+PairedRatio pooled_ratio(const std::vector<ReportPair>& pairs, const std::string& measure,
+                         const std::string& measure_b = "", bool per_iteration = false);
+
+// A ratio as the ledger prints it: "1.23x [1.10, 1.38], n 17", or "not run".
+std::string ratio_claim_text(const PairedRatio& r, const std::string& unit = "x");
 
 }  // namespace scalempa
