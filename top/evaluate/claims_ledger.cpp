@@ -1,5 +1,7 @@
 #include "top/evaluate/claims_ledger.h"
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace scalempa {
@@ -14,6 +16,22 @@ std::string holds_when(const std::string& condition) {
 
 std::string not_reproduced(const std::string& cause) {
   return "not reproduced: " + cause;
+}
+
+std::string factor_shortfall(double g, double lo, double hi, int n, double paper) {
+  constexpr double kTolerance = 0.2;
+  auto text = [](double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", x);
+    return std::string(b);
+  };
+  if (std::isnan(lo) || std::isnan(hi)) return "ours has no interval";
+  if (hi >= paper * (1 - kTolerance) && lo <= paper * (1 + kTolerance)) {
+    if (lo >= paper / 2 && hi <= paper * 2) return "";
+    return "the interval [" + text(lo) + ", " + text(hi) + "] (n " + std::to_string(n) +
+           ") is too wide to tell";
+  }
+  return "ours is " + text(g) + "x [" + text(lo) + ", " + text(hi) + "]";
 }
 
 std::vector<Claim> evaluation_claims(const nlohmann::ordered_json& evaluation) {

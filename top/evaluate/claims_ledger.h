@@ -18,6 +18,11 @@ namespace scalempa {
 // design-space sweeps).
 void paper_part_claims(const nlohmann::ordered_json& evaluation, std::vector<Claim>& out);
 
+// A factor `paper` (a speed-up) against ours, `g` with interval [lo, hi] over n tasks: empty when
+// ours reproduces it (the interval meets it within 20%, the report's tolerance for factors, and
+// is narrow enough to say so: within a factor of 2 of it), else why not, in words.
+std::string factor_shortfall(double g, double lo, double hi, int n, double paper);
+
 // Every claim: the paper parts' and each study's, in the studies' order.
 std::vector<Claim> evaluation_claims(const nlohmann::ordered_json& evaluation);
 
