@@ -3,9 +3,14 @@
 namespace scalempa {
 
 // Each study is defined in its own file (top/evaluate/study_*.cpp).
+EvalStudy t3_conditions_study();
+EvalStudy nn_exactness_study();
 
 const std::vector<EvalStudy>& evaluation_studies() {
-  static const std::vector<EvalStudy> studies = {};
+  static const std::vector<EvalStudy> studies = {
+      t3_conditions_study(),
+      nn_exactness_study(),
+  };
   return studies;
 }
 

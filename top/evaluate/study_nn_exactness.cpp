@@ -1,0 +1,138 @@
+// The study behind the paper's "the grid's x_nearest matches the exact nearest neighbour in
+// 92.5% of queries, and the mismatches increase the distance by 1.2% on average" (Sec. III-B):
+// the software grid planner (`plan --planner grid`, which plans what `run` plans) with
+// --nn-check, which computes every query's exact nearest node on the side, on every setting.
+#include <cmath>
+#include <sstream>
+
+#include "models/stats/paired_stats.h"
+#include "top/evaluate/claims_ledger.h"
+#include "top/evaluate/evaluate_summary.h"
+#include "top/evaluate/markdown_table.h"
+#include "top/evaluate/report_fields.h"
+
+namespace scalempa {
+namespace {
+using Json = nlohmann::ordered_json;
+
+constexpr double kPaperExact = 0.925;
+constexpr double kPaperIncrease = 0.012;
+// A rate is met within 5 points or a quarter of the paper's value (the report's share rule).
+constexpr double kRatePoints = 0.05;
+
+std::vector<EvalPart> nn_parts(const std::vector<EvalSetting>& settings,
+                               const std::string& configs) {
+  EvalPart part = zipped_part("nn-exactness", settings, configs, {}, false, "plan", "grid");
+  part.spec.flags = {"--nn-check"};
+  return {part};
+}
+
+void summarize_nn(const std::string& dir, const std::vector<EvalPart>& parts, Json& e) {
+  Json rows = Json::array();
+  for (const EvalPart& part : parts) {
+    const std::vector<Json> reports = part_reports(dir, part);
+    for (std::size_t i = 0; i < reports.size(); ++i) {
+      const Json& r = reports[i];
+      Json o{{"robot", part.rows[i].robot}, {"setting", part.rows[i].setting}};
+      // --nn-check checks every nearest query; the counts are CSV-only statistics, the rate is
+      // in the report.
+      const Json queries = stat_at(r, plan_stats().of(&PlanStats::nn_queries));
+      const Json rate = stat_at(r, plan_stats().at("nn_exact_match_rate"));
+      o["queries_checked"] = queries;
+      o["queries_exact"] = queries.is_number() && rate.is_number()
+                               ? Json(std::llround(queries.get<double>() * rate.get<double>()))
+                               : Json(nullptr);
+      o["nn_exact_match_rate"] = rate;
+      o["nn_distance_increase"] = stat_at(r, plan_stats().at("nn_distance_increase"));
+      o["grid_hit_rate"] = stat_at(r, plan_stats().at("grid_hit_rate"));
+      rows.push_back(o);
+    }
+  }
+  e["nn_exactness"] = rows;
+}
+
+// Exact matches over the queries checked, and the query-weighted mean distance increase, over
+// the rows `match` picks.
+struct Pooled {
+  SuccessRate exact;
+  double increase = NAN;
+};
+template <class Match>
+Pooled pool(const Json& rows, Match match) {
+  long long checked = 0, exact = 0;
+  double increase = 0;
+  for (const Json& r : rows) {
+    if (!match(r) || !r["queries_checked"].is_number() || !r["queries_exact"].is_number()) continue;
+    const long long c = r["queries_checked"].get<long long>();
+    checked += c;
+    exact += r["queries_exact"].get<long long>();
+    if (r["nn_distance_increase"].is_number())
+      increase += c * r["nn_distance_increase"].get<double>();
+  }
+  Pooled p;
+  p.exact = wilson95(static_cast<int>(exact), static_cast<int>(checked));
+  p.increase = checked > 0 ? increase / static_cast<double>(checked) : NAN;
+  return p;
+}
+
+std::string pooled_text(const Pooled& p) {
+  std::ostringstream t;
+  t << num(100 * p.exact.rate) << "% exact [" << num(100 * p.exact.ci95.lo) << ", "
+    << num(100 * p.exact.ci95.hi) << "] of " << p.exact.trials << " queries, distance +"
+    << num(100 * p.increase, 2) << "%";
+  return t.str();
+}
+
+bool meets(const Pooled& p) {
+  const double band = std::max(kRatePoints, kPaperExact / 4);
+  return p.exact.trials > 0 && p.exact.ci95.hi >= kPaperExact - band &&
+         p.exact.ci95.lo <= kPaperExact + band && p.increase <= kPaperIncrease * 1.25;
+}
+
+void nn_claims(const Json& e, std::vector<Claim>& out) {
+  Claim c;
+  c.claim = "the grid's nearest neighbour is the exact one in 92.5% of queries, +1.2% distance";
+  c.paper = "92.5% exact, mismatches +1.2% distance";
+  c.evidence = "nn-exactness (plan --planner grid --nn-check); evaluate.json nn_exactness";
+  if (!e.contains("nn_exactness") || e["nn_exactness"].empty()) {
+    c.ours = c.verdict = "not run";
+    out.push_back(c);
+    return;
+  }
+  const Json& rows = e["nn_exactness"];
+  const Pooled all = pool(rows, [](const Json&) { return true; });
+  c.ours = pooled_text(all) + " (every setting)";
+  if (meets(all)) {
+    c.verdict = reproduced("every setting pooled");
+  } else {
+    std::string met, missed;  // "; robot: ..." per robot
+    for (const char* robot : {"drone", "viperx300", "rozum", "baxter"}) {
+      const Pooled p = pool(rows, [robot](const Json& r) { return r["robot"] == robot; });
+      if (p.exact.trials > 0)
+        (meets(p) ? met : missed) += std::string("; ") + robot + ": " + pooled_text(p);
+    }
+    if (!met.empty())
+      c.verdict = holds_when("the robot is " + met.substr(2));
+    else
+      c.verdict = not_reproduced(
+          "a nearest query returns the nearest node of the first non-empty cells, which need "
+          "not hold the exact nearest (" +
+          missed.substr(2) + ")");
+  }
+  out.push_back(c);
+}
+
+std::string nn_markdown(const Json& e) {
+  return "## Nearest-neighbour exactness of the grid search\n\n" +
+         markdown_table(e.value("nn_exactness", Json()),
+                        {"robot", "setting", "queries_checked", "nn_exact_match_rate",
+                         "nn_distance_increase", "grid_hit_rate"});
+}
+
+}  // namespace
+
+EvalStudy nn_exactness_study() {
+  return {"nn-exactness", nn_parts, summarize_nn, nn_claims, nn_markdown};
+}
+
+}  // namespace scalempa
