@@ -41,6 +41,7 @@ certified-success|docs/results/success-per-setting.md|long
 evaluate-k20-prior|docs/results/evaluation/report-k20-prior.md|long
 evaluate-k50-accelerator|docs/results/evaluation/report-k50-accelerator.md|long
 evaluate-k10|docs/results/evaluation/report-k10.md|long
+evaluate-k20|docs/results/evaluation/report-k20.md|long
 "
 
 mode=cheap
@@ -373,6 +374,14 @@ recipe_evaluate-k50-accelerator() {
     --parts accelerator
 }
 recipe_evaluate-k10() { evaluate_into docs/results/evaluation/report-k10.md --tasks-per-setting 10 -j 2; }
+# Every part and study at K = 20: the report and the claims ledger of the same run.
+recipe_evaluate-k20() {
+  local dir
+  dir=$(fresh_dir "evaluate-report-k20")
+  run_in "$dir" "scalempa evaluate --tasks-per-setting 20 -j 2 --out eval --no-plots" > /dev/null
+  cp "$dir/eval/report.md" "$docs/docs/results/evaluation/report-k20.md"
+  cp "$dir/eval/claims.md" "$docs/docs/results/evaluation/claims.md"
+}
 
 # ---- driver ----
 

@@ -46,12 +46,13 @@ struct ObstacleCondition {
   const char* size_range;  // robot.environment.size_range
   const char* label;
 };
-// (The middle setting itself, 15 obstacles of the default sizes, is in the first part.) Beyond
-// 30 obstacles of twice the size the arms' generator finds no collision-free start.
+// (The middle setting itself, 15 obstacles of the default sizes, is in the first part.) With 20
+// obstacles of twice the size the generator finds no collision-free start for the ViperX 300 or
+// Baxter.
 constexpr ObstacleCondition kObstacleConditions[] = {
     {15, "[0.1,0.4]", "15 x2"},
-    {30, "[0.05,0.2]", "30 x1"},
-    {30, "[0.1,0.4]", "30 x2"},
+    {25, "[0.075,0.3]", "25 x1.5"},
+    {45, "[0.05,0.2]", "45 x1"},
 };
 
 EvalPart obstacle_part(const std::vector<EvalSetting>& settings, const std::string& configs) {
