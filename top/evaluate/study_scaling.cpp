@@ -332,6 +332,10 @@ std::string stack_text(const Json& stack) {
 }
 
 Json with_stack_text(Json rows) {
+  for (Json& r : rows) {
+    for (const char* k : {"budget_from", "budget_to"})
+      if (r.contains(k) && r[k].is_number()) r[k] = std::to_string(r[k].get<int>());
+  }
   for (Json& r : rows)
     r["critical_path (top 3, cycles/iteration)"] = stack_text(r["critical_path_stack"]);
   return rows;
@@ -350,11 +354,13 @@ std::string scaling_markdown(const Json& e) {
         "`slope_common`: over the budgets every design ran (to "
      << s["common_budget"].get<int>()
      << "); `work_slope`: of the work counts per iteration (a full SAT test's multiplies, D per "
-        "distance), one point per row, free of host noise.\n\n"
+        "distance) and `distance_evals_slope` of the distance evaluations alone, one point per "
+        "row, free of host noise.\n\n"
      << markdown_table(s["slopes"],
                        {"design", "unit", "slope", "slope_ci95", "slope_common",
                         "slope_common_ci95", "energy_slope", "energy_slope_ci95", "work_slope",
-                        "work_slope_ci95", "points", "nodes_min", "nodes_max"})
+                        "work_slope_ci95", "distance_evals_slope", "distance_evals_slope_ci95",
+                        "points", "nodes_min", "nodes_max"})
      << markdown_table(
             with_stack_text(s["tree"]),
             {"design", "unit", "budget_from", "budget_to", "nodes_mean", "cost_per_iteration",
@@ -396,7 +402,7 @@ void scaling_claims(const Json& e, std::vector<Claim>& out) {
   const auto [olo, ohi] = interval(ours);
   const auto [mlo, mhi] = interval(moped);
   const auto [rlo, rhi] = interval(racod);
-  std::string nodes = "to " + cell((*ours)["nodes_max"], 3) + " nodes";
+  const std::string nodes = "trees to " + cell((*ours)["nodes_max_common"], 3) + " nodes";
   c.ours = "log-log slope of cycles per iteration on tree nodes (" + nodes + ", drone " +
            kTreeSetting + "): ScaleMPA " + slope_text(*ours) + ", MOPED-like " +
            (moped ? slope_text(*moped) : "not run") + ", RACOD-like " +
@@ -568,11 +574,12 @@ Json scaling_tree_rows(const ScalingDesign& d, const std::vector<Json>& reports)
 }
 
 Json scaling_slope(const ScalingDesign& d, const Json& rows, int common_budget) {
-  std::vector<double> n, c, en, nc, cc, wn, w;
+  std::vector<double> n, c, en, nc, cc, wn, w, dist;
   for (const Json& r : rows) {
     if (r["design"] != d.name || r["complete"] != true) continue;
     wn.push_back(number(r["nodes_mean"]));
     w.push_back(number(r["work_per_iteration"]));
+    dist.push_back(number(r["distance_evals_per_iteration"]));
     const bool common = r["budget_to"].get<int>() <= common_budget;
     for (const Json& p : r["fit_points"]) {
       const double x = number(p[0]), y = number(p[1]), z = number(p[2]);
@@ -603,9 +610,14 @@ Json scaling_slope(const ScalingDesign& d, const Json& rows, int common_budget) 
   const SlopeFit work = fit_loglog(wn, w);
   o["work_slope"] = fit_json(work);
   o["work_slope_ci95"] = fit_ci(work);
+  const SlopeFit distances = fit_loglog(wn, dist);
+  o["distance_evals_slope"] = fit_json(distances);
+  o["distance_evals_slope_ci95"] = fit_ci(distances);
   o["points"] = all.points;
   o["nodes_min"] = n.empty() ? Json(nullptr) : Json(*std::min_element(n.begin(), n.end()));
   o["nodes_max"] = n.empty() ? Json(nullptr) : Json(*std::max_element(n.begin(), n.end()));
+  o["nodes_max_common"] =
+      nc.empty() ? Json(nullptr) : Json(*std::max_element(nc.begin(), nc.end()));
   return o;
 }
 
