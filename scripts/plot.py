@@ -14,6 +14,9 @@ Reads DIR/evaluate.json and writes into DIR/figures/, each as NAME.png and NAME.
   dse_memory           probe depth (mean and p99) and load factor against the grid memory's size
   dse_levels           mean latency against the number of grid levels, per robot
   breakdown            area and power by module
+  scaling              per-iteration cost against tree size (log-log), one line per design with
+                       its fitted slope and 95% interval in the legend: the accelerators in
+                       cycles, the CPU planners in host ns (a panel each)
 
 A figure whose part is absent, empty or all null is skipped with one line on stderr saying why;
 null numbers are left out of the plots. One line on stdout per figure written. The files are
@@ -482,6 +485,72 @@ def breakdown(data):
     return fig
 
 
+SCALING_ORDER = ("scalempa", "moped", "racod", "tree", "tree-brute")
+SCALING_NAMES = {"scalempa": "ScaleMPA", "moped": "MOPED-like", "racod": "RACOD-like",
+                 "tree": "CPU tree", "tree-brute": "CPU tree-brute"}
+
+
+def slope_text(row, key):
+    """"0.35 [0.27, 0.42]" from row[key] and row[key_ci95], or None without a slope."""
+    slope = num(row.get(key))
+    if slope is None:
+        return None
+    text = f"{slope:.2f}"
+    ci = row.get(key + "_ci95")
+    if isinstance(ci, list) and len(ci) == 2 and None not in map(num, ci):
+        text += f" [{num(ci[0]):.2f}, {num(ci[1]):.2f}]"
+    return text
+
+
+def slope_label(design, slopes, cpu):
+    """"MOPED-like, slope 0.35 [0.27, 0.42]" from the design's row of scaling.slopes; a CPU
+    planner's also gives the slope of its work counts (its host times are noisy)."""
+    name = SCALING_NAMES.get(design, design)
+    for s in slopes:
+        if isinstance(s, dict) and s.get("design") == design and slope_text(s, "slope"):
+            text = f"{name}, slope {slope_text(s, 'slope')}"
+            if cpu and slope_text(s, "work_slope"):
+                text += f"; work {slope_text(s, 'work_slope')}"
+            return text
+    return name
+
+
+def scaling(data):
+    part = data.get("scaling")
+    if not isinstance(part, dict) or not isinstance(part.get("tree"), list):
+        raise Skip('"scaling" is ' + ("absent" if "scaling" not in data else "without tree rows"))
+    tree = [r for r in part["tree"] if isinstance(r, dict) and r.get("complete") is True]
+    slopes = part.get("slopes") if isinstance(part.get("slopes"), list) else []
+    designs = ordered([label(r.get("design")) for r in tree], SCALING_ORDER)
+    fig, axes = new_figure(1, 2, 12, 4.6)
+    drawn = False
+    for ax, unit, title in ((axes[0], "cycles", "accelerators"),
+                            (axes[1], "host ns", "CPU planners")):
+        mine = [d for d in designs if any(label(r.get("design")) == d and r.get("unit") == unit
+                                          for r in tree)]
+        here = False
+        for i, design in enumerate(mine):
+            points = [(positive(r.get("nodes_mean")), positive(r.get("cost_per_iteration")))
+                      for r in tree if label(r.get("design")) == design]
+            color = f"C{SCALING_ORDER.index(design) if design in SCALING_ORDER else 5 + i}"
+            here |= line(ax, points, marker="o", color=color, label=slope_label(design, slopes, unit != "cycles"))
+        if not here:
+            no_data(ax, title)
+            continue
+        drawn = True
+        ax.set_xscale("log")
+        log_y(ax)
+        ax.set_xlabel("tree nodes")
+        ax.set_ylabel(f"{unit} per iteration")
+        ax.set_title(title)
+        legend(ax)
+    need_numbers(drawn, "scaling", "tree row with nodes_mean and cost_per_iteration")
+    fig.suptitle("Per-iteration cost as the tree grows (drone "
+                 + (label(part.get("tree_setting")) or "") + ")")
+    fig.tight_layout()
+    return fig
+
+
 FIGURES = (
     ("latency_per_setting", latency_per_setting),
     ("ablation", ablation),
@@ -490,6 +559,7 @@ FIGURES = (
     ("dse_memory", dse_memory),
     ("dse_levels", dse_levels),
     ("breakdown", breakdown),
+    ("scaling", scaling),
 )
 
 
