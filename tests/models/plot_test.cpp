@@ -19,9 +19,9 @@ namespace {
 using namespace cli_harness;
 
 const char* const kPython = "/usr/bin/python3";
-const std::vector<std::string> kFigures = {
-    "latency_per_setting", "ablation",   "multires", "dse_parallelism",
-    "dse_memory",          "dse_levels", "breakdown"};
+const std::vector<std::string> kFigures = {"latency_per_setting", "ablation",   "multires",
+                                           "dse_parallelism",     "dse_memory", "dse_levels",
+                                           "breakdown",           "scaling"};
 
 // SCALEMPA_CONFIGS is <source>/configs (tests/CMakeLists.txt).
 std::string plot_script() {
@@ -105,6 +105,22 @@ nlohmann::json fixture() {
                "memories": 0.6},
   "power_mw": {"sampling": 0.1, "neighbor_search": 30.0, "collision_check": 45.0,
                "memories": null}},
+ "scaling": {"tree_setting": "640/160",
+  "tree": [
+   {"design": "scalempa", "unit": "cycles", "nodes_mean": 1400, "cost_per_iteration": 73,
+    "complete": true},
+   {"design": "scalempa", "unit": "cycles", "nodes_mean": 2800, "cost_per_iteration": 74,
+    "complete": true},
+   {"design": "moped", "unit": "cycles", "nodes_mean": 1400, "cost_per_iteration": 140,
+    "complete": true},
+   {"design": "moped", "unit": "cycles", "nodes_mean": 2800, "cost_per_iteration": null,
+    "complete": false},
+   {"design": "tree", "unit": "host ns", "nodes_mean": 1400, "cost_per_iteration": 40000,
+    "complete": true},
+   {"design": "tree", "unit": "host ns", "nodes_mean": 2800, "cost_per_iteration": 52000,
+    "complete": true}],
+  "slopes": [{"design": "scalempa", "slope": 0.02, "slope_ci95": [-0.1, 0.14]},
+             {"design": "tree", "slope": 0.38, "slope_ci95": null, "work_slope": 0.3}]},
  "paper_comparison": [{"section": "hardware", "quantity": "latency drone (ms)",
                        "paper": "3.6", "ours": "0.1", "within": false, "note": "fixture"}]
 })json");
@@ -241,6 +257,9 @@ TEST_F(PlotTest, EveryPartNullSkipsEveryFigureWithoutFailing) {
       for (auto& [key, value] : row.items())
         if (value.is_number()) value = nullptr;
   }
+  for (auto& row : j["scaling"]["tree"])
+    for (auto& [key, value] : row.items())
+      if (value.is_number()) value = nullptr;
   for (auto& [module, value] : j["breakdown"]["area_mm2"].items()) value = nullptr;
   for (auto& [module, value] : j["breakdown"]["power_mw"].items()) value = nullptr;
   dir.write("evaluate.json", j.dump(1));
