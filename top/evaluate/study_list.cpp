@@ -3,11 +3,13 @@
 namespace scalempa {
 
 // Each study is defined in its own file (top/evaluate/study_*.cpp).
+EvalStudy scaling_study();
 EvalStudy t3_conditions_study();
 EvalStudy nn_exactness_study();
 
 const std::vector<EvalStudy>& evaluation_studies() {
   static const std::vector<EvalStudy> studies = {
+      scaling_study(),
       t3_conditions_study(),
       nn_exactness_study(),
   };
