@@ -184,7 +184,11 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
     }
     cell[dim] = center[dim];
   };
-  for (int k = 1; k <= max_ring && out.candidates.empty() && !over; ++k) ring(0, k);
+  int enumerated_ring = 0;  // the ring the enumeration was in when it stopped
+  for (int k = 1; k <= max_ring && out.candidates.empty() && !over; ++k) {
+    enumerated_ring = k;
+    ring(0, k);
+  }
   if (!over) return;
   // The first ring with nodes, from the occupied cells: those nearest to `center` in Manhattan
   // distance, in the ring's order (lexicographic in their offsets, as cell coordinates).
@@ -196,6 +200,7 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
     if (holds_visible(c, l, visible)) seen.push_back(c);
   int nearest = std::numeric_limits<int>::max();
   for (const CellKey& c : seen) nearest = std::min(nearest, manhattan(c, center));
+  if (seen.empty()) nearest = max_ring;  // nothing visible: every ring is scanned
   std::vector<CellKey> ring_cells;
   for (const CellKey& c : seen)
     if (manhattan(c, center) == nearest) ring_cells.push_back(c);
@@ -203,8 +208,80 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
     return std::lexicographical_compare(a.c.begin(), a.c.begin() + a.dims, b.c.begin(),
                                         b.c.begin() + b.dims);
   });
+  // What the hardware probes: the query cell, every cell of rings 1 .. nearest inside the box
+  // (it scans the whole first non-empty ring before it compares). The host listed the query
+  // cell and the cells it enumerated of the rings before `nearest` (all misses: no visible
+  // node); it reads the non-empty ring's occupied cells again below; the rest it counts.
+  std::size_t kept = 1;
+  if (enumerated_ring < nearest) {
+    kept = out.accesses.size();
+  } else {
+    // The enumeration stopped inside ring `nearest`: keep only its rings before.
+    const std::vector<std::int64_t> before = ring_cell_counts(center, lo, hi, nearest - 1);
+    std::int64_t n = 1;
+    for (std::int64_t c : before) n = std::min(kMaxProbedCells, n + c);
+    kept = static_cast<std::size_t>(std::min<std::int64_t>(n, out.accesses.size()));
+  }
+  std::vector<CellAccess> listed(out.accesses.begin(),
+                                 out.accesses.begin() + static_cast<std::ptrdiff_t>(kept));
+  std::int64_t miss_probes = 0, miss_hops = 0;
+  for (std::size_t i = 1; i < listed.size(); ++i) {
+    miss_probes += listed[i].cost.probes;
+    miss_hops += listed[i].cost.hops;
+  }
+  const auto misses = static_cast<std::int64_t>(listed.size()) - 1;
+  std::int64_t total = 1;
+  for (std::int64_t c : ring_cell_counts(center, lo, hi, nearest))
+    total = std::min(kMaxProbedCells, total + c);
   out.clear();
+  out.accesses = std::move(listed);
   read_occupied(ring_cells, l, visible, out);
+  out.unlisted_cells = std::max<std::int64_t>(
+      0, total - static_cast<std::int64_t>(kept) - static_cast<std::int64_t>(ring_cells.size()));
+  if (misses > 0) {
+    // The mean miss's cost, rounded up per cell count (a miss probes at least once).
+    const long double u = static_cast<long double>(out.unlisted_cells);
+    out.unlisted_probes = static_cast<std::int64_t>(std::ceil(u * miss_probes / misses));
+    out.unlisted_hops = static_cast<std::int64_t>(std::ceil(u * miss_hops / misses));
+  } else {
+    out.unlisted_probes = out.unlisted_cells;
+  }
+}
+
+std::vector<std::int64_t> ring_cell_counts(const CellKey& center, const CellKey& lo,
+                                           const CellKey& hi, int k) {
+  if (k <= 0) return {};
+  // ways[r]: offsets of the dimensions so far with |offsets| summing to r, inside the box. A
+  // dimension with `near` cells on its nearer side and `far` on the other offers one offset of
+  // each size 1 .. near on both sides, one of each size near+1 .. far: a convolution with a
+  // step kernel, done with prefix sums (O(dims k)). Counts saturate at kMaxProbedCells, so the
+  // sums stay exact in a long double.
+  const auto n = static_cast<std::size_t>(k) + 1;
+  const long double cap = static_cast<long double>(kMaxProbedCells);
+  std::vector<long double> ways(n, 0), next(n), prefix(n + 1);
+  ways[0] = 1;
+  for (int i = 0; i < center.dims; ++i) {
+    const long long below = center[i] - lo[i], above = hi[i] - center[i];
+    const long long near = std::max(0LL, std::min(below, above));
+    const long long far = std::max(0LL, std::max(below, above));
+    prefix[0] = 0;
+    for (std::size_t r = 0; r < n; ++r) prefix[r + 1] = prefix[r] + ways[r];
+    // Sum of ways[r - a] for a in [from, to] (clipped to r - a >= 0).
+    auto window = [&](long long r, long long from, long long to) -> long double {
+      const long long top = r - from, bottom = std::max(0LL, r - to);
+      if (top < bottom) return 0;
+      return prefix[static_cast<std::size_t>(top) + 1] - prefix[static_cast<std::size_t>(bottom)];
+    };
+    for (std::size_t r = 0; r < n; ++r) {
+      const auto rr = static_cast<long long>(r);
+      const long double v = ways[r] + 2 * window(rr, 1, near) + window(rr, near + 1, far);
+      next[r] = std::min(cap, v);
+    }
+    ways.swap(next);
+  }
+  std::vector<std::int64_t> out;
+  for (std::size_t r = 1; r < n; ++r) out.push_back(static_cast<std::int64_t>(ways[r]));
+  return out;
 }
 
 void MultiResGrid::range_candidates(const Config& q, double r, const GridView& view,

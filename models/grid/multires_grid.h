@@ -29,12 +29,37 @@ struct GridLookup {
   std::vector<std::uint32_t> candidates;  // node IDs from the cells read, in cell order
   std::vector<CellAccess> accesses;       // one per cell looked up
   bool hit = false;                       // nearest: the (clamped) query cell held nodes
+  // Cells the hardware probes that the host did not list one by one: past the enumeration
+  // budget a nearest lookup turns to the occupied cells for its candidates, but the hardware
+  // still scans every cell of the rings up to the first non-empty one. Counted in closed form,
+  // they held no visible node; `unlisted_probes` and `unlisted_hops` are their Grid Memory probe
+  // sequences and Linked Memory hops (each cell at the mean cost of the misses the host did
+  // enumerate before it turned).
+  std::int64_t unlisted_cells = 0;
+  std::int64_t unlisted_probes = 0;
+  std::int64_t unlisted_hops = 0;
+  // Every cell probed: those listed in `accesses` and the unlisted ones.
+  std::int64_t cells_probed() const {
+    return static_cast<std::int64_t>(accesses.size()) + unlisted_cells;
+  }
   void clear() {
     candidates.clear();
     accesses.clear();
     hit = false;
+    unlisted_cells = 0;
+    unlisted_probes = 0;
+    unlisted_hops = 0;
   }
 };
+
+// Cells at Manhattan distance 1 .. k (in cells) from `center` inside [lo, hi], per distance
+// (index r - 1 for distance r), counted per dimension and convolved, never enumerated; each count
+// saturates at kMaxProbedCells.
+std::vector<std::int64_t> ring_cell_counts(const CellKey& center, const CellKey& lo,
+                                           const CellKey& hi, int k);
+// The most cells one lookup is charged for (a bound on the timed model's numbers, far beyond
+// any lookup that finishes in a simulated lifetime).
+inline constexpr std::int64_t kMaxProbedCells = std::int64_t{1} << 40;
 
 // What one batch's lookups see (Sec. III-B2, speculative batches): the level it selected and
 // the grid as it was when the batch began, i.e. node IDs below `visible` and their explored

@@ -32,6 +32,8 @@ void GridIndex::record(const GridLookup& lookup, PlanStats& stats) const {
     stats.probe_depth.add(a.cost.probes);
     stats.linked_hops += a.cost.hops;
   }
+  // The counted cells' hops (their probes are in no hash access's depth: they were not listed).
+  stats.linked_hops += lookup.unlisted_hops;
   stats.distance_evals += static_cast<std::int64_t>(lookup.candidates.size());
 }
 
@@ -83,7 +85,8 @@ int GridIndex::nearest(const Config& q, const GridView& view, PlanStats& stats) 
   grid_.nearest_candidates(q, view, lookup_);
   ++stats.nn_queries;
   if (lookup_.hit) ++stats.nn_hits;
-  stats.visited_cells.add(static_cast<std::int64_t>(lookup_.accesses.size()));
+  // Every cell the hardware probes, the ones past the host's enumeration budget included.
+  stats.visited_cells.add(lookup_.cells_probed());
   record(lookup_, stats);
   return nearest_of(tree_, lookup_.candidates, q);
 }
