@@ -26,6 +26,9 @@ bool reexecution_ran(const S& s) {
 bool nn_check_ran(const S& s) {
   return s.nn_checked > 0;
 }
+bool lookup_cycles_ran(const S& s) {
+  return s.nn_lookup_cycles.count() > 0;
+}
 
 }  // namespace
 
@@ -41,7 +44,10 @@ const StatTable<PlanStats>& PlanStats::table() {
         "nearest queries whose (clamped) cell held nodes")
           .shown(StatShown::kCsvOnly),
       D("visited_cells", "cells", StatMerge::kDistribution, &S::visited_cells,
-        "cells looked up per nearest query"),
+        "cells probed per nearest query (those past the host's enumeration budget included)"),
+      D("nn_lookup_cycles", "cycles", StatMerge::kDistribution, &S::nn_lookup_cycles,
+        "run --lookup-cycles: each nearest lookup's cycles in the Grid Search Engine")
+          .when(lookup_cycles_ran),
       D("probe_depth", "entries", StatMerge::kDistribution, &S::probe_depth,
         "node Grid Memory entries read per hash access"),
       D("obstacle_probe_depth", "entries", StatMerge::kDistribution, &S::obstacle_probe_depth,

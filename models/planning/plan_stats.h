@@ -24,8 +24,11 @@ struct BatchWork {
 struct PlanStats {
   // Neighbour search.
   std::int64_t nn_queries = 0;
-  std::int64_t nn_hits = 0;              // the query's (clamped) cell held nodes
-  IntDistribution visited_cells;         // cells looked up per nearest query
+  std::int64_t nn_hits = 0;       // the query's (clamped) cell held nodes
+  IntDistribution visited_cells;  // cells probed per nearest query
+  // The accelerator model only (run --lookup-cycles): each nearest lookup's cycles in the Grid
+  // Search Engine, from its call to its last cell's data (address unit, probes, port waits).
+  IntDistribution nn_lookup_cycles;
   IntDistribution probe_depth;           // Grid Memory entries read per hash access (node grid)
   IntDistribution obstacle_probe_depth;  // same, obstacle grid
   std::int64_t linked_hops = 0;

@@ -61,8 +61,19 @@ ModuleDesign GridSearchEngine::inventory() const {
   return m;
 }
 
-void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, bool write) {
-  actions_.count(cell_address_, static_cast<std::int64_t>(accesses.size()));
+namespace {
+
+// The most of a lookup's unlisted probes booked one by one in the Grid Memory's calendar (a bound
+// on host work); the rest stream through its ports at their full rate, waited for, not booked.
+constexpr std::int64_t kBookedUnlisted = std::int64_t{1} << 18;
+
+}  // namespace
+
+void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, bool write,
+                                      const GridLookup* unlisted) {
+  const std::int64_t extra_cells = unlisted ? unlisted->unlisted_cells : 0;
+  const std::int64_t cells = static_cast<std::int64_t>(accesses.size()) + extra_cells;
+  actions_.count(cell_address_, cells);
   // One chain per cell: its probes in the Grid Memory, each after the previous entry is back
   // (linear probing); for an insert the found entry's write (tag, count, local buffer); then its
   // overflow chunks in the Linked Memory, each after the pointer that leads to it. The address
@@ -79,10 +90,30 @@ void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, b
     if (write) chains.step(kGridGroup, 1, true);
     chains.step(kLinkedGroup, a.cost.hops, write);
   }
-  const std::int64_t addresses_done =
-      ctx_.clock.now() + static_cast<std::int64_t>(accesses.size()) * address;
-  const std::int64_t done = memory.reserve_chains(ctx_.clock, chains);
-  const MemoryLink::Booking booking = memory.last_booking();
+  const std::int64_t addresses_done = ctx_.clock.now() + cells * address;
+  std::int64_t done = memory.reserve_chains(ctx_.clock, chains);
+  MemoryLink::Booking booking = memory.last_booking();
+  if (extra_cells > 0) {
+    // The cells of the rings the host only counted: each a miss whose probe sequence (and any
+    // overflow hops) the Grid and Linked Memory serve as independent accesses, issued as the
+    // address unit produces their addresses (after the listed cells').
+    const auto& grid = ctx_.arch.memories.multires_hash_grid;
+    for (const auto& [group, count] :
+         {std::pair<int, std::int64_t>{kGridGroup, unlisted->unlisted_probes},
+          {kLinkedGroup, unlisted->unlisted_hops}}) {
+      if (count <= 0) continue;
+      const std::int64_t booked = std::min(count, kBookedUnlisted);
+      std::int64_t group_done =
+          memory.reserve(ctx_.clock, group, static_cast<int>(booked), false, false);
+      const MemoryLink::Booking b = memory.last_booking();
+      const std::int64_t rest = count - booked;
+      group_done += (rest + grid.ports - 1) / grid.ports;
+      if (group_done > done) {
+        done = group_done;
+        booking = b;
+      }
+    }
+  }
   ctx_.clock.wait(std::max(done, addresses_done) - ctx_.clock.now());
   // The chain back last waited for its address, then for the memory; a lookup whose last
   // address comes after every chain is back waits for the address unit.
@@ -115,11 +146,18 @@ void GridSearchEngine::begin_batch() {
 }
 
 int GridSearchEngine::nearest(const Config& q, std::int64_t batch, int* candidates) {
+  const std::int64_t t0 = ctx_.clock.now();
   const int id = index().nearest(q, index().batch_view(batch), task().stats);
   *candidates = static_cast<int>(index().last_lookup().candidates.size());
   // Copied: another lane's lookup may overwrite the index's record while this one waits.
-  const std::vector<CellAccess> accesses = index().last_lookup().accesses;
-  timed_accesses(accesses, false);
+  const GridLookup& lookup = index().last_lookup();
+  GridLookup unlisted;  // only its counts (GridLookup::unlisted_cells)
+  unlisted.unlisted_cells = lookup.unlisted_cells;
+  unlisted.unlisted_probes = lookup.unlisted_probes;
+  unlisted.unlisted_hops = lookup.unlisted_hops;
+  const std::vector<CellAccess> accesses = lookup.accesses;
+  timed_accesses(accesses, false, &unlisted);
+  task().stats.nn_lookup_cycles.add(ctx_.clock.now() - t0);
   return id;
 }
 

@@ -130,7 +130,11 @@ int cmd_run(int argc, char** argv) {
   options.keep_trees = false;  // the report shows no tree: hold one task's, not every task's
 
   TraceRecorder trace(args.has("--trace"), window);
-  const SimRunResult sim = simulate(config, workload, trace, options);
+  SimRunResult sim = simulate(config, workload, trace, options);
+  // The lookups' own cycles only when asked: the report of a run without the flag stays as it
+  // was before the engine timed them.
+  if (!args.has("--lookup-cycles"))
+    for (SimTaskResult& t : sim.tasks) t.plan.stats.nn_lookup_cycles = IntDistribution();
   if (sim.deadlock) {
     throw InputError(args.positional()[0] +
                      ": the simulated design deadlocked: " + sim.deadlock_report);

@@ -78,6 +78,8 @@ std::vector<CommandSpec> make_specs() {
                 {"--trace-window", "TASK[:FIRST-LAST]", "every task and batch",
                  "trace only task id TASK (and its batches FIRST to LAST)"},
                 {"--csv-dir", "DIR", "", "also write plan_stats, fifos, memories and units CSVs"},
+                {"--lookup-cycles", "", "",
+                 "also report each nearest lookup's cycles (stats.nn_lookup_cycles)"},
                 ompl_db_option(),
                 wall_time_option(),
                 set_option()},
