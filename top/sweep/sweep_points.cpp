@@ -41,6 +41,7 @@ std::vector<std::string> child_argv(const SweepSpec& spec, const std::vector<std
     argv.push_back("--tasks");
     argv.push_back(fs::absolute(files.tasks).string());
   }
+  argv.insert(argv.end(), spec.flags.begin(), spec.flags.end());
   for (const auto& [key, value] : spec.sets) {
     argv.push_back("--set");
     argv.push_back(key + "=" + value);
@@ -65,6 +66,8 @@ std::string resolved_identity(const SweepSpec& spec, const std::vector<std::stri
   std::string id = "command\n" + spec.command + "\nplanner\n" +
                    (spec.command == "plan" ? (spec.planner.empty() ? "grid" : spec.planner) : "") +
                    "\nconfig\n" + resolved_config_json(config).dump() + "\ntasks\n";
+  // Flags change the report, so they are part of what the point is (none: as before).
+  for (const std::string& f : spec.flags) id = "flag " + f + "\n" + id;
   // The tasks the child plans: the --tasks file, else the one the config names (else the
   // config's workload section, already part of the config).
   const std::string& tasks = files.tasks.empty() ? config.workload.tasks_file : files.tasks;

@@ -43,6 +43,8 @@ struct SweepSpec {
   std::string planner;  // with command plan; empty means grid
   std::string tasks;    // optional task file
   std::vector<std::pair<std::string, std::string>> sets;
+  // Options passed to every point as they are (built in code only, e.g. run --lookup-cycles).
+  std::vector<std::string> flags;
   std::string mode = "cross";
   std::vector<SweepAxis> axes;
   // Where the spec came from, for error messages ("sweep.yaml", or a name for one built in code).
