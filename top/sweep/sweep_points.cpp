@@ -66,6 +66,7 @@ std::string resolved_identity(const SweepSpec& spec, const std::vector<std::stri
   std::string id = "command\n" + spec.command + "\nplanner\n" +
                    (spec.command == "plan" ? (spec.planner.empty() ? "grid" : spec.planner) : "") +
                    "\nconfig\n" + resolved_config_json(config).dump() + "\ntasks\n";
+  // Flags change the report, so they are part of what the point is (none: as before).
   for (const std::string& flag : spec.flags) id = "flag\n" + flag + "\n" + id;
   // The tasks the child plans: the --tasks file, else the one the config names (else the
   // config's workload section, already part of the config).
