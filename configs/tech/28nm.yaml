@@ -9,33 +9,35 @@
 # and leakage; the 0.127 um^2 high-density 6T bit cell of TSMC's 28 nm process for SRAM area.
 # 16-bit figures between 8 and 32 bits: linear for adders, quadratic for multipliers.
 #
-# CALIBRATION, once, at primitive level, against the paper's default design (Sec. V-B: 0.88 mm^2,
-# 89.09 mW, 202 KB SRAM, 486 multipliers, 562 adders; parallelism 2), as the design stood then
-# (one batch in flight, Ericson's SAT, one-lane distances); later designs are evaluated with
-# these primitives, not refitted (docs/model/power.md shows the drift). Our default memories hold
-# 356.5 KB (node grid 184, obstacle grid 77, tree 88, OBBs 7.5), so the primitives were fitted on
-# configs/{drone,viperx300,rozum,baxter}.yaml (5 tasks each) with the memories cut to the paper's
-# size, 197.75 KB:
-#   --set architecture.memories.multires_hash_grid.entries=512 --set architecture.memories.multires_hash_grid.linked_chunks=512
-#   --set architecture.memories.obstacle_hash_grid.entries=512 --set architecture.memories.obstacle_hash_grid.linked_chunks=128
-# Tuned: multiplier area and leakage x0.55, register-bit area and leakage x0.8 (LFSRs follow),
-# FIFO-bit area and leakage x1.5, clock energy of every sequential bit x2.15, SRAM area x1.6 and
-# SRAM leakage x1.4; nothing else. Result: 0.9045 mm^2 (+2.8%), mean power 88.4 mW (-0.8%) over
-# the four robots, compute logic 36.3% / SRAM 63.7% (paper 33.09 / 66.91). The NS / CC power
-# split does not follow the paper (NS 22% vs 49%, CC 33% vs 17%): our NS does too little work
-# per cycle for any plausible per-action energy to make it half the power. Every other config,
-# the default memories included, is a prediction.
+# CALIBRATION, once, at primitive level, against the paper's design point (Sec. V-B: 0.88 mm^2,
+# 89.09 mW mean power, 202 KB SRAM, compute logic 33.09% of the area; 486 multipliers, 562
+# adders; parallelism 2): configs/arch/scalempa-paper.yaml, the default design with the paper's
+# memory sizes (200.75 KB: tree 88, node grid 92, obstacle grid 10.25, OBBs 10.5) and one port per
+# port group (the paper's SRAM figures are CACTI-7.0's, whose default is one read-write port),
+# run on configs/{drone,viperx300,rozum,baxter}.yaml, 5 tasks each (the workloads' seeds):
+#   scalempa run configs/ROBOT.yaml --set architecture=scalempa-paper --set workload.tasks=5
+# Three factors are fits, one per target; every other figure is its source's:
+#   multiplier area and leakage x0.55     compute-logic area (33.09% of 0.88 mm^2)
+#   SRAM macro area x1.6                  SRAM area (66.91% of 0.88 mm^2)
+#   clock energy of every sequential bit  mean power 89.09 mW
+#     (register, FIFO and LFSR bits) x1.74
+# Result: 0.9076 mm^2 (+3.1%), compute logic 35.2% / SRAM 64.8%, SRAM 200.75 KB (-0.6%), mean
+# power 89.06 mW (-0.03%; drone 84.6, viperx300 90.8, rozum 92.6, baxter 88.3: clock 49.1,
+# leakage 23.0, activity 12.4-20.5 mW). The `power` study of `scalempa evaluate` reruns this.
+# This replaces a calibration against an older design (one batch in flight, Ericson's SAT, free
+# memory ports), which also fitted register bits x0.8, FIFO bits x1.5 and SRAM leakage x1.4 and
+# clock x2.15: with the paper's design point at one port those three are not needed (register,
+# FIFO and SRAM leakage figures are their sources' again) and clock falls to x1.74.
+# Not fitted, and not followed: the power split by module. Ours is clock- and leakage-led
+# (neighbour search ~18% against the paper's 48.95%, collision check ~38% against 17.4%); the
+# study's measured reason: our neighbour search's activity is ~0.6 distance evaluations per
+# cycle with its multipliers a few % busy, and the paper's share would need ~70x that, beyond
+# its units; collision check's flip-flops alone draw more than the paper's share. Every other
+# config, the default design with its 2 ports and 360 KB included, is a prediction.
 #
-# MEMORY PORTS AND TILING were free in that calibration: the sram rows are single-port macros, and
-# a memory's ports, banks and the select logic of a memory tiled from several macros cost nothing.
-# They cost now (sram_ports, mux2_bit) and the primitives are NOT refitted: the paper
-# does not say how many ports its memories have (its SRAM figures are CACTI-7.0's, whose default
-# is one read-write port), so the rows stay single-port macros and the default design, with 2
-# ports per port group, is now evaluated at 2-port cost (x1.84 SRAM area): the default design's
-# area rises from 1.399 to 2.264 mm^2, the paper-sized design's (memories cut as above) to
-# 1.459 mm^2 against the paper's 0.88 (+66%); at 1 port per group the paper-sized design is
-# 0.963 mm^2 (+9.4%: the calibration's +2.8% and the designs since). Read that drift as the
-# price of the model's 2 ports; the 1-port design is the one the calibration describes.
+# MEMORY PORTS: the sram rows are single-port macros and the calibration point has one port per
+# port group; more ports cost what the sram_ports rows say (not fitted). The default design, with
+# 2 ports per port group, is priced at 2-port cost (x1.84 SRAM area), a prediction.
 name: 28nm
 node_nm: 28
 voltage: 0.72
@@ -44,7 +46,7 @@ multiplier16:
   energy_pj: 0.3106
   area_um2: 212.9
   leakage_uw: 2.695
-  source: "Horowitz ISSCC 2014, 16-bit between the 8- and 32-bit multipliers (quadratic: 0.78 pJ, 1000 um^2 at 45 nm) scaled to 28 nm 0.72 V; leakage: Aladdin 40 nm 32-bit multiplier 50 uW / 4 for 16 bits, x0.4 for 28 nm 0.72 V (assumption); calibrated to the paper's default design: area and leakage x0.55"
+  source: "Horowitz ISSCC 2014, 16-bit between the 8- and 32-bit multipliers (quadratic: 0.78 pJ, 1000 um^2 at 45 nm) scaled to 28 nm 0.72 V; leakage: Aladdin 40 nm 32-bit multiplier 50 uW / 4 for 16 bits, x0.4 for 28 nm 0.72 V (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area and leakage x0.55 (fit to the paper's compute-logic area)"
 adder16:
   energy_pj: 0.02111
   area_um2: 27.1
@@ -63,24 +65,24 @@ mux2_bit:
 register_bit:
   write_pj: 0.004
   read_pj: 0
-  clock_pj: 0.003225
-  area_um2: 3.6
-  leakage_uw: 0.0224
-  source: "write: Aladdin 40 nm register 0.009 pJ per bit, x0.45 for 28 nm 0.72 V; clock: 2 fF of clock pin and local clock tree per flop at 0.72 V (assumption); area: a 28 nm D flip-flop of about 9 NAND2 equivalents (assumption); leakage: Aladdin 0.07 uW per bit x0.4; calibrated to the paper's default design: area and leakage x0.8; calibrated to the paper's default design: clock energy x2.15"
+  clock_pj: 0.00261
+  area_um2: 4.5
+  leakage_uw: 0.028
+  source: "write: Aladdin 40 nm register 0.009 pJ per bit, x0.45 for 28 nm 0.72 V; clock: 2 fF of clock pin and local clock tree per flop at 0.72 V (assumption); area: a 28 nm D flip-flop of about 9 NAND2 equivalents (assumption); leakage: Aladdin 0.07 uW per bit x0.4; calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): clock energy x1.74 (fit to the paper's 89.09 mW mean power); area and leakage not tuned"
 fifo_bit:
   write_pj: 0.005
   read_pj: 0.002
-  clock_pj: 0.003225
-  area_um2: 8.25
-  leakage_uw: 0.0525
-  source: "a register bit plus its write enable and its share of the read multiplexer (assumption, from the register_bit row); calibrated to the paper's default design: area and leakage x1.5; calibrated to the paper's default design: clock energy x2.15"
+  clock_pj: 0.00261
+  area_um2: 5.5
+  leakage_uw: 0.035
+  source: "a register bit plus its write enable and its share of the read multiplexer (assumption, from the register_bit row: 1.22 x its area and leakage); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): clock energy x1.74 as the register bit; area and leakage not tuned"
 lfsr16:
   write_pj: 0.064
   read_pj: 0
-  clock_pj: 0.0516
-  area_um2: 62.1
-  leakage_uw: 0.3584
-  source: "16 register bits (register_bit row) and 3 XOR taps of 1.5 um^2 (assumption); a step writes all 16 bits; calibrated to the paper's default design: register area and leakage x0.8; calibrated to the paper's default design: clock energy x2.15"
+  clock_pj: 0.04176
+  area_um2: 76.5
+  leakage_uw: 0.448
+  source: "16 register bits (register_bit row) and 3 XOR taps of 1.5 um^2 (assumption); a step writes all 16 bits; calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): clock energy x1.74 as the register bit; area and leakage not tuned"
 sram_macro:
   max_width_bits: 128
   max_macro_kb: 32
@@ -90,60 +92,60 @@ sram_macro:
 # (assumption); area C x 8192 bits x 0.127 um^2 / array efficiency (0.14 at 0.125 KB rising to 0.63 at
 # 32 KB: assumption); leakage per KB and per macro (assumption, CACTI-style high-performance cells).
 sram:
-  - {capacity_kb: 0.125, width_bits: 32, read_pj: 0.3358, write_pj: 0.3694, leakage_uw: 24.5, area_um2: 1486,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.125 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.14 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.25, width_bits: 32, read_pj: 0.4749, write_pj: 0.5224, leakage_uw: 42, area_um2: 2190,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.25 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.19 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.5, width_bits: 32, read_pj: 0.6716, write_pj: 0.7388, leakage_uw: 77, area_um2: 3329,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.5 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.25 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 1, width_bits: 32, read_pj: 0.9498, write_pj: 1.045, leakage_uw: 147, area_um2: 5370,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 1 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.31 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 2, width_bits: 32, read_pj: 1.343, write_pj: 1.478, leakage_uw: 287, area_um2: 8761,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 2 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.38 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 4, width_bits: 32, read_pj: 1.9, write_pj: 2.09, leakage_uw: 567, area_um2: 1.48e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 4 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.45 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 8, width_bits: 32, read_pj: 2.687, write_pj: 2.955, leakage_uw: 1127, area_um2: 2.561e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 8 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.52 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 16, width_bits: 32, read_pj: 3.799, write_pj: 4.179, leakage_uw: 2247, area_um2: 4.592e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 16 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.58 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 32, width_bits: 32, read_pj: 5.373, write_pj: 5.91, leakage_uw: 4487, area_um2: 8.455e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 32 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.63 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.125, width_bits: 64, read_pj: 0.4975, write_pj: 0.5473, leakage_uw: 24.5, area_um2: 1486,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.125 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.14 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.25, width_bits: 64, read_pj: 0.7036, write_pj: 0.7739, leakage_uw: 42, area_um2: 2190,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.25 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.19 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.5, width_bits: 64, read_pj: 0.995, write_pj: 1.095, leakage_uw: 77, area_um2: 3329,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.5 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.25 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 1, width_bits: 64, read_pj: 1.407, write_pj: 1.548, leakage_uw: 147, area_um2: 5370,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 1 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.31 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 2, width_bits: 64, read_pj: 1.99, write_pj: 2.189, leakage_uw: 287, area_um2: 8761,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 2 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.38 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 4, width_bits: 64, read_pj: 2.814, write_pj: 3.096, leakage_uw: 567, area_um2: 1.48e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 4 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.45 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 8, width_bits: 64, read_pj: 3.98, write_pj: 4.378, leakage_uw: 1127, area_um2: 2.561e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 8 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.52 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 16, width_bits: 64, read_pj: 5.629, write_pj: 6.191, leakage_uw: 2247, area_um2: 4.592e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 16 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.58 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 32, width_bits: 64, read_pj: 7.96, write_pj: 8.756, leakage_uw: 4487, area_um2: 8.455e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 32 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.63 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.125, width_bits: 128, read_pj: 0.8209, write_pj: 0.903, leakage_uw: 24.5, area_um2: 1486,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.125 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.14 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.25, width_bits: 128, read_pj: 1.161, write_pj: 1.277, leakage_uw: 42, area_um2: 2190,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.25 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.19 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 0.5, width_bits: 128, read_pj: 1.642, write_pj: 1.806, leakage_uw: 77, area_um2: 3329,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.5 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.25 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 1, width_bits: 128, read_pj: 2.322, write_pj: 2.554, leakage_uw: 147, area_um2: 5370,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 1 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.31 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 2, width_bits: 128, read_pj: 3.283, write_pj: 3.612, leakage_uw: 287, area_um2: 8761,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 2 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.38 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 4, width_bits: 128, read_pj: 4.644, write_pj: 5.108, leakage_uw: 567, area_um2: 1.48e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 4 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.45 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 8, width_bits: 128, read_pj: 6.567, write_pj: 7.224, leakage_uw: 1127, area_um2: 2.561e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 8 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.52 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 16, width_bits: 128, read_pj: 9.287, write_pj: 10.22, leakage_uw: 2247, area_um2: 4.592e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 16 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.58 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
-  - {capacity_kb: 32, width_bits: 128, read_pj: 13.13, write_pj: 14.45, leakage_uw: 4487, area_um2: 8.455e+04,
-     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 32 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.63 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated to the paper's default design: area x1.6; calibrated to the paper's default design: leakage x1.4"}
+  - {capacity_kb: 0.125, width_bits: 32, read_pj: 0.3358, write_pj: 0.3694, leakage_uw: 17.5, area_um2: 1486,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.125 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.14 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.25, width_bits: 32, read_pj: 0.4749, write_pj: 0.5224, leakage_uw: 30, area_um2: 2190,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.25 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.19 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.5, width_bits: 32, read_pj: 0.6716, write_pj: 0.7388, leakage_uw: 55, area_um2: 3329,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.5 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.25 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 1, width_bits: 32, read_pj: 0.9498, write_pj: 1.045, leakage_uw: 105, area_um2: 5370,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 1 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.31 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 2, width_bits: 32, read_pj: 1.343, write_pj: 1.478, leakage_uw: 205, area_um2: 8761,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 2 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.38 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 4, width_bits: 32, read_pj: 1.9, write_pj: 2.09, leakage_uw: 405, area_um2: 1.48e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 4 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.45 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 8, width_bits: 32, read_pj: 2.687, write_pj: 2.955, leakage_uw: 805, area_um2: 2.561e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 8 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.52 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 16, width_bits: 32, read_pj: 3.799, write_pj: 4.179, leakage_uw: 1605, area_um2: 4.592e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 16 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.58 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 32, width_bits: 32, read_pj: 5.373, write_pj: 5.91, leakage_uw: 3205, area_um2: 8.455e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 32 KB x 32 bits; area from the 0.127 um^2 bit cell at array efficiency 0.63 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.125, width_bits: 64, read_pj: 0.4975, write_pj: 0.5473, leakage_uw: 17.5, area_um2: 1486,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.125 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.14 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.25, width_bits: 64, read_pj: 0.7036, write_pj: 0.7739, leakage_uw: 30, area_um2: 2190,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.25 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.19 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.5, width_bits: 64, read_pj: 0.995, write_pj: 1.095, leakage_uw: 55, area_um2: 3329,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.5 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.25 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 1, width_bits: 64, read_pj: 1.407, write_pj: 1.548, leakage_uw: 105, area_um2: 5370,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 1 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.31 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 2, width_bits: 64, read_pj: 1.99, write_pj: 2.189, leakage_uw: 205, area_um2: 8761,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 2 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.38 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 4, width_bits: 64, read_pj: 2.814, write_pj: 3.096, leakage_uw: 405, area_um2: 1.48e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 4 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.45 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 8, width_bits: 64, read_pj: 3.98, write_pj: 4.378, leakage_uw: 805, area_um2: 2.561e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 8 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.52 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 16, width_bits: 64, read_pj: 5.629, write_pj: 6.191, leakage_uw: 1605, area_um2: 4.592e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 16 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.58 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 32, width_bits: 64, read_pj: 7.96, write_pj: 8.756, leakage_uw: 3205, area_um2: 8.455e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 32 KB x 64 bits; area from the 0.127 um^2 bit cell at array efficiency 0.63 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.125, width_bits: 128, read_pj: 0.8209, write_pj: 0.903, leakage_uw: 17.5, area_um2: 1486,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.125 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.14 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.25, width_bits: 128, read_pj: 1.161, write_pj: 1.277, leakage_uw: 30, area_um2: 2190,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.25 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.19 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 0.5, width_bits: 128, read_pj: 1.642, write_pj: 1.806, leakage_uw: 55, area_um2: 3329,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 0.5 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.25 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 1, width_bits: 128, read_pj: 2.322, write_pj: 2.554, leakage_uw: 105, area_um2: 5370,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 1 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.31 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 2, width_bits: 128, read_pj: 3.283, write_pj: 3.612, leakage_uw: 205, area_um2: 8761,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 2 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.38 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 4, width_bits: 128, read_pj: 4.644, write_pj: 5.108, leakage_uw: 405, area_um2: 1.48e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 4 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.45 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 8, width_bits: 128, read_pj: 6.567, write_pj: 7.224, leakage_uw: 805, area_um2: 2.561e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 8 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.52 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 16, width_bits: 128, read_pj: 9.287, write_pj: 10.22, leakage_uw: 1605, area_um2: 4.592e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 16 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.58 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
+  - {capacity_kb: 32, width_bits: 128, read_pj: 13.13, write_pj: 14.45, leakage_uw: 3205, area_um2: 8.455e+04,
+     source: "Horowitz 64-bit SRAM reads scaled to 28 nm and to 32 KB x 128 bits; area from the 0.127 um^2 bit cell at array efficiency 0.63 (assumption); leakage 100 uW/KB + 5 uW per macro (assumption); calibrated at the paper's design point (configs/arch/scalempa-paper.yaml; header): area x1.6 (fit to the paper's SRAM area); leakage not tuned"}
 # Multi-port macros: figures of the single-port rows above times these factors (ports per port
 # group; every port reads and writes). Interpolated linearly between rows, an error beyond 64.
 sram_ports:
