@@ -23,15 +23,16 @@
 #     (register, FIFO and LFSR bits) x1.74
 # Result: 0.9076 mm^2 (+3.1%), compute logic 35.2% / SRAM 64.8%, SRAM 200.75 KB (-0.6%), mean
 # power 89.06 mW (-0.03%; drone 84.6, viperx300 90.8, rozum 92.6, baxter 88.3: clock 49.1,
-# leakage 23.0, activity 12.4-20.5 mW). The `power` study of `scalempa evaluate` reruns this.
+# leakage 23.0, activity 12.4-20.5 mW). The `power` study of `scalempa evaluate` reruns it on
+# certified tasks (5 per robot: 87.8 mW, -1.4%).
 # This replaces a calibration against an older design (one batch in flight, Ericson's SAT, free
 # memory ports), which also fitted register bits x0.8, FIFO bits x1.5 and SRAM leakage x1.4 and
 # clock x2.15: with the paper's design point at one port those three are not needed (register,
 # FIFO and SRAM leakage figures are their sources' again) and clock falls to x1.74.
 # Not fitted, and not followed: the power split by module. Ours is clock- and leakage-led
 # (neighbour search ~18% against the paper's 48.95%, collision check ~38% against 17.4%); the
-# study's measured reason: our neighbour search's activity is ~0.6 distance evaluations per
-# cycle with its multipliers a few % busy, and the paper's share would need ~70x that, beyond
+# study's measured reason: our neighbour search's activity is 0.3-0.6 distance evaluations per
+# cycle with its multipliers 3-4% busy, and the paper's share would need 70-110x that, beyond
 # its units; collision check's flip-flops alone draw more than the paper's share. Every other
 # config, the default design with its 2 ports and 360 KB included, is a prediction.
 #
