@@ -7,6 +7,7 @@ EvalStudy scaling_study();
 EvalStudy multires_conditions_study();
 EvalStudy t3_conditions_study();
 EvalStudy nn_exactness_study();
+EvalStudy power_study();
 
 const std::vector<EvalStudy>& evaluation_studies() {
   static const std::vector<EvalStudy> studies = {
@@ -14,6 +15,7 @@ const std::vector<EvalStudy>& evaluation_studies() {
       multires_conditions_study(),
       t3_conditions_study(),
       nn_exactness_study(),
+      power_study(),
   };
   return studies;
 }
