@@ -9,7 +9,7 @@ ExplorationTreeMemory::ExplorationTreeMemory(sc_core::sc_module_name name, Build
     : PortedMemory(name, ctx.arch.memories.exploration_tree, ctx.clock, {"nodes"}), ctx_(ctx) {}
 
 void ExplorationTreeMemory::start_task(TaskContext& task) {
-  HardwarePart::start_task(task);
+  PortedMemory::start_task(task);
   tree_ = &task.kernel.tree();
 }
 

@@ -9,7 +9,7 @@ MultiresHashGridMemory::MultiresHashGridMemory(sc_core::sc_module_name name, Bui
       ctx_(ctx) {}
 
 void MultiresHashGridMemory::start_task(TaskContext& task) {
-  HardwarePart::start_task(task);
+  PortedMemory::start_task(task);
   index_ = std::make_unique<GridIndex>(task.kernel.tree(), ctx_.robot, ctx_.planner);
 }
 

@@ -11,7 +11,7 @@ ObstacleHashGridMemory::ObstacleHashGridMemory(sc_core::sc_module_name name, Bui
       ctx_(ctx) {}
 
 void ObstacleHashGridMemory::start_task(TaskContext& task) {
-  HardwarePart::start_task(task);
+  PortedMemory::start_task(task);
   const auto& cfg = ctx_.planner.obstacle_grid;
   const double cell = obstacle_cell_side(ctx_.robot, task.task.obstacles, cfg);
   grid_ = std::make_unique<ObstacleGrid>(task.task.obstacles, cfg, cell,

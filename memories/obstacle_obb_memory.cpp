@@ -9,7 +9,7 @@ ObstacleObbMemory::ObstacleObbMemory(sc_core::sc_module_name name, BuildContext&
     : PortedMemory(name, ctx.arch.memories.obstacle_obb, ctx.clock, {"obbs"}), ctx_(ctx) {}
 
 void ObstacleObbMemory::start_task(TaskContext& task) {
-  HardwarePart::start_task(task);
+  PortedMemory::start_task(task);
   obstacles_ = &task.task.obstacles;
 }
 

@@ -1,6 +1,7 @@
 #include "plumbing/ported_memory.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -39,7 +40,133 @@ ModuleDesign PortedMemory::ported(ModuleDesign m, const std::string& section) co
     b.interleave_ways = interleave_ways();
     b.ports_key = section + ".ports";
   }
+  if (!cached()) return m;
+  // The groups' words, in order, in the backing store; each group's bank becomes its cache.
+  word_bytes_.assign(groups_.size(), 0);
+  group_base_.assign(groups_.size(), 0);
+  std::vector<std::int64_t> group_bytes(groups_.size(), 0);
+  for (const SramBank& b : m.banks) {
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      if (b.bank != groups_[g].name) continue;
+      word_bytes_[g] = (b.word_bits + 7) / 8;
+      group_bytes[g] = b.words * word_bytes_[g];
+    }
+  }
+  std::int64_t total = 0;
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    if (word_bytes_[g] == 0)
+      throw std::logic_error(std::string(basename()) + ": no bank for port group " +
+                             groups_[g].name);
+    group_base_[g] = total;
+    total += group_bytes[g];
+  }
+  const MemoryCacheConfig& c = config_.cache;
+  const std::int64_t bytes = static_cast<std::int64_t>(c.kb) * 1024;
+  const std::int64_t lines = bytes / c.line_bytes;
+  const std::int64_t sets = lines / c.ways;
+  const auto bits_of = [](std::int64_t n) {
+    int b = 0;
+    while ((std::int64_t{1} << b) < n) ++b;
+    return b;
+  };
+  // Tag: the address bits above the line offset and the set index; valid, dirty and the LRU
+  // order. A word of at least 32 bits and at least 32 words: the table's smallest macro.
+  const int tag_bits = std::max(
+      1, bits_of(std::max<std::int64_t>(total, 2)) - bits_of(c.line_bytes) - bits_of(sets));
+  const int tag_word = std::max(32, tag_bits + 2 + bits_of(c.ways));
+  std::vector<SramBank> banks;
+  for (SramBank b : m.banks) {
+    const bool group_bank = std::any_of(groups_.begin(), groups_.end(),
+                                        [&](const BankStats& g) { return g.name == b.bank; });
+    if (!group_bank) {
+      banks.push_back(b);
+      continue;
+    }
+    b.words = (bytes * 8 + b.word_bits - 1) / b.word_bits;
+    b.key = section + ".cache.kb";
+    SramBank tags = b;
+    tags.bank = tag_bank(b.bank);
+    tags.words = std::max<std::int64_t>(32, lines);
+    tags.word_bits = tag_word;
+    banks.push_back(b);
+    banks.push_back(tags);
+  }
+  m.banks = std::move(banks);
+  m.note += m.note.empty() ? "" : "; ";
+  m.note += "contents off chip behind a " + std::to_string(c.kb) + " KB " + std::to_string(c.ways) +
+            "-way cache per port group";
   return m;
+}
+
+void PortedMemory::build_caches() {
+  if (word_bytes_.empty()) (void)inventory();  // finds the groups' layout
+  const MemoryCacheConfig& c = config_.cache;
+  caches_.clear();
+  cache_stats_.clear();
+  for (const BankStats& g : groups_) {
+    caches_.emplace_back(static_cast<std::int64_t>(c.kb) * 1024, c.ways, c.line_bytes);
+    cache_stats_.push_back({g.name});
+  }
+  channel_ = std::make_unique<SlotCalendar>(1, 1);
+  transfer_cycles_ = static_cast<std::int64_t>(
+      std::ceil(static_cast<double>(c.line_bytes) / config_.backing.bytes_per_cycle - 1e-9));
+  transfer_cycles_ = std::max<std::int64_t>(1, transfer_cycles_);
+}
+
+void PortedMemory::start_task(TaskContext& task) {
+  HardwarePart::start_task(task);
+  for (SetAssociativeCache& c : caches_) c.clear();
+}
+
+void PortedMemory::add_activity(const std::string& memory, const std::vector<BankStats>& groups,
+                                const std::vector<CacheStats>& caches,
+                                std::vector<BankActivity>& out) {
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const BankStats& b = groups[g];
+    if (g >= caches.size()) {
+      out.push_back({memory, b.name, b.reads, b.writes});
+      continue;
+    }
+    const CacheStats& c = caches[g];
+    out.push_back({memory, b.name, b.reads, b.writes + c.fill_words, c.backing_bytes});
+    out.push_back({memory, tag_bank(b.name), c.hits + c.misses + c.unaddressed, c.misses});
+  }
+}
+
+std::int64_t PortedMemory::cached_access(int group, std::int64_t start, std::int64_t word,
+                                         bool write) {
+  const auto g = static_cast<std::size_t>(group);
+  const std::int64_t data = start + config_.latency;
+  CacheStats& k = cache_stats_[g];
+  if (word < 0) {
+    ++k.unaddressed;
+    return data;
+  }
+  const SetAssociativeCache::Outcome o =
+      caches_[g].access(group_base_[g] + word * word_bytes_[g], write);
+  if (o.hit) {
+    ++k.hits;
+    return data;
+  }
+  ++k.misses;
+  const MemoryBackingConfig& b = config_.backing;
+  const int line = config_.cache.line_bytes;
+  // The tag check finds the miss; the request goes off chip; the line comes over the channel.
+  const std::int64_t first = data + b.latency;
+  std::int64_t beat = first - 1;
+  for (std::int64_t i = 0; i < transfer_cycles_; ++i) beat = channel_->book(beat + 1);
+  const std::int64_t back = beat + 1;
+  k.backing_bytes += line;
+  k.fill_words += (line + word_bytes_[g] - 1) / word_bytes_[g];
+  if (o.writeback) {
+    ++k.writebacks;
+    k.backing_bytes += line;
+    std::int64_t w = back - 1;
+    for (std::int64_t i = 0; i < transfer_cycles_; ++i) w = channel_->book(w + 1);
+  }
+  miss_cycles_ = b.latency + transfer_cycles_;
+  channel_wait_ = back - (first + transfer_cycles_);
+  return back;
 }
 
 void PortedMemory::check_id_width(std::int64_t count, int bits, const std::string& key,
@@ -84,7 +211,9 @@ std::vector<PortedMemory::PortSignal> PortedMemory::port_changes() const {
 }
 
 std::int64_t PortedMemory::book(int group, std::int64_t from, std::int64_t earliest,
-                                std::int64_t address, bool write) {
+                                std::int64_t address, bool write, std::int64_t word) {
+  miss_cycles_ = 0;
+  channel_wait_ = 0;
   const auto g = static_cast<std::size_t>(group);
   const std::int64_t start = calendars_[g].book(from, address);
   if (history_) history_->booked(g, start, clock_.now());
@@ -94,6 +223,7 @@ std::int64_t PortedMemory::book(int group, std::int64_t from, std::int64_t earli
   } else {
     ++groups_[g].reads;
   }
+  if (!caches_.empty()) return cached_access(group, start, word, write);
   return start + config_.latency;
 }
 
@@ -102,19 +232,32 @@ std::int64_t PortedMemory::book_run(AccessExtension& ext, bool write, std::int64
   std::int64_t ready = arrival;  // a dependent access's earliest issue: the previous data back
   std::int64_t ideal = arrival;  // the same with every port free
   ext.uncontended_done = arrival;
+  ext.backing_cycles = 0;
+  ext.channel_wait = 0;
+  std::int64_t backing = 0, waited = 0;  // a dependent run's, so far
   for (int i = 0; i < ext.count; ++i) {
     const std::int64_t address = ext.address >= 0 ? ext.address + i : SlotCalendar::kNoAddress;
+    std::int64_t word = address;
+    if (ext.words)
+      word = static_cast<std::size_t>(i) < ext.words->size() ? (*ext.words)[i]
+                                                             : SlotCalendar::kNoAddress;
     // An independent burst's i-th access could at best issue i / ports cycles after arrival
     // (every port free): waiting longer than that is contention, which book() counts. It is
     // booked from arrival, so it still takes any earlier slot a bank conflict left open.
     if (ext.dependent) {
-      ready = book(ext.group, ready, ready, address, write);
-      ideal += config_.latency;
+      ready = book(ext.group, ready, ready, address, write, word);
+      ideal += config_.latency + miss_cycles_;
+      backing += miss_cycles_;
+      waited += channel_wait_;
     } else {
-      ready = book(ext.group, arrival, arrival + i / config_.ports, address, write);
-      ideal = arrival + i / config_.ports + config_.latency;
+      ready = book(ext.group, arrival, arrival + i / config_.ports, address, write, word);
+      ideal = arrival + i / config_.ports + config_.latency + miss_cycles_;
+      backing = miss_cycles_;
+      waited = channel_wait_;
     }
+    if (ready >= done) ext.channel_wait = waited;
     done = std::max(done, ready);
+    if (ideal >= ext.uncontended_done) ext.backing_cycles = backing;
     ext.uncontended_done = std::max(ext.uncontended_done, ideal);
   }
   ext.last_group = ext.group;
@@ -130,7 +273,10 @@ std::int64_t PortedMemory::book_chains(AccessExtension& ext, std::int64_t arriva
   ext.uncontended_done = arrival;
   ext.last_group = 0;
   ext.lead = 0;
-  started_.assign(groups_.size(), 0);  // chains begun per group, for their earliest issue
+  ext.backing_cycles = 0;
+  ext.channel_wait = 0;
+  std::int64_t backing = 0, waited = 0;  // the chain's, so far
+  started_.assign(groups_.size(), 0);    // chains begun per group, for their earliest issue
   for (const AccessChains::Step& s : ext.chains->steps()) {
     const auto g = static_cast<std::size_t>(s.group);
     for (int i = 0; i < s.count; ++i) {
@@ -140,18 +286,24 @@ std::int64_t PortedMemory::book_chains(AccessExtension& ext, std::int64_t arriva
         // a group could at best issue k / ports cycles after that.
         const std::int64_t from = arrival + s.not_before;
         const std::int64_t earliest = from + started_[g]++ / config_.ports;
-        ready = book(s.group, from, earliest, address, s.write);
-        ideal = earliest + config_.latency;
+        ready = book(s.group, from, earliest, address, s.write, address);
+        ideal = earliest + config_.latency + miss_cycles_;
         lead = s.not_before;
+        backing = miss_cycles_;
+        waited = channel_wait_;
       } else {
-        ready = book(s.group, ready, ready, address, s.write);
-        ideal += config_.latency;
+        ready = book(s.group, ready, ready, address, s.write, address);
+        ideal += config_.latency + miss_cycles_;
+        backing += miss_cycles_;
+        waited += channel_wait_;
       }
       if (ready >= done) {
         done = ready;
         ext.last_group = s.group;
         ext.lead = lead;
+        ext.channel_wait = waited;
       }
+      if (ideal >= ext.uncontended_done) ext.backing_cycles = backing;
       ext.uncontended_done = std::max(ext.uncontended_done, ideal);
     }
   }
@@ -178,6 +330,8 @@ void PortedMemory::b_transport(int, tlm::tlm_generic_payload& trans, sc_core::sc
   // Nothing can be booked before the present any more: the calendars forget the past.
   const std::int64_t now = clock_.now();
   for (SlotCalendar& c : calendars_) c.advance(now);
+  if (cached() && caches_.empty()) build_caches();
+  if (channel_) channel_->advance(now);
   const std::int64_t arrival = clock_.to_cycles(sc_core::sc_time_stamp() + delay);
   const std::int64_t done =
       e.chains ? book_chains(e, arrival) : book_run(e, trans.is_write(), arrival);
@@ -203,11 +357,13 @@ std::int64_t MemoryLink::transport(const Clock& clock, AccessExtension& ext, boo
                            std::to_string(ext.group) + " refused: " + trans.get_response_string());
   }
   const std::int64_t done = clock.to_cycles(sc_core::sc_time_stamp() + delay);
-  last_ = {clock.now(), done, ext.uncontended_done, ext.last_group, ext.lead};
+  last_ = {clock.now(),     done,     ext.uncontended_done,
+           ext.last_group,  ext.lead, ext.backing_cycles,
+           ext.channel_wait};
   return done;
 }
 
-const MemoryLink::GroupEntries& MemoryLink::entries(int group) {
+MemoryLink::GroupEntries& MemoryLink::entries(int group) {
   if (entries_.empty()) {
     const std::string memory = target_ ? target_->basename() : memory_;
     const std::vector<BankStats>* groups = target_ ? &target_->port_groups() : nullptr;
@@ -225,15 +381,25 @@ void MemoryLink::charge(const Clock& clock, const Booking& b, int lead_entry) {
   CriticalPath* path = book_ ? book_->current() : nullptr;
   if (!path) return;
   const std::int64_t now = clock.now();
-  const GroupEntries& e = entries(b.group);
+  GroupEntries& e = entries(b.group);
+  if ((b.backing_cycles > 0 || b.channel_wait > 0) && e.backing < 0) {
+    // Made on a miss's first charge, so an on-chip memory's stack has no backing rows.
+    const std::string memory = target_ ? target_->basename() : memory_;
+    e.backing_where = memory + ".backing";
+    e.backing = book_->entry(e.backing_where, PathKind::kMemory, memory);
+    e.backing_wait = book_->entry(e.backing_where, PathKind::kPortWait, memory);
+  }
   path->charge_stage(b.arrival);
   if (lead_entry < 0) {
     path->charge_stage(b.arrival + b.lead);
   } else {
     path->charge(lead_entry, b.arrival + b.lead, &e.where);
   }
-  path->charge(e.memory, std::min(now, b.uncontended_done), &e.where);
-  path->charge(e.port_wait, std::min(now, b.done), &e.where);
+  path->charge(e.memory, std::min(now, b.uncontended_done - b.backing_cycles), &e.where);
+  if (b.backing_cycles > 0)
+    path->charge(e.backing, std::min(now, b.uncontended_done), &e.backing_where);
+  path->charge(e.port_wait, std::min(now, b.done - b.channel_wait), &e.where);
+  if (b.channel_wait > 0) path->charge(e.backing_wait, std::min(now, b.done), &e.backing_where);
   if (lead_entry < 0) {
     path->charge_stage(now);
   } else {
@@ -242,7 +408,7 @@ void MemoryLink::charge(const Clock& clock, const Booking& b, int lead_entry) {
 }
 
 std::int64_t MemoryLink::reserve(const Clock& clock, int group, int count, bool dependent,
-                                 bool write) {
+                                 bool write, const std::vector<std::int64_t>* words) {
   if (count <= 0) {
     last_ = {clock.now(), clock.now(), clock.now(), group, 0};
     return clock.now();
@@ -251,7 +417,19 @@ std::int64_t MemoryLink::reserve(const Clock& clock, int group, int count, bool 
   ext.count = count;
   ext.dependent = dependent;
   ext.group = group;
+  ext.words = words;
   return transport(clock, ext, write);
+}
+
+std::int64_t MemoryLink::access_words(const Clock& clock, int group,
+                                      const std::vector<std::int64_t>& words, bool dependent,
+                                      bool write) {
+  const std::int64_t t0 = clock.now();
+  reserve(clock, group, static_cast<int>(words.size()), dependent, write, &words);
+  const Booking b = last_;
+  clock.wait(b.done - t0);
+  charge(clock, b);
+  return clock.now() - t0;
 }
 
 std::int64_t MemoryLink::reserve_chains(const Clock& clock, const AccessChains& chains) {

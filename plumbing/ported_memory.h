@@ -14,6 +14,19 @@
 // independent chains (plumbing/access_chains.h). Its delay comes back as the time the last data
 // returns; the link waits for it (access) or only learns it (reserve), so a stage can overlap.
 //
+// A memory with a backing store (the `cache` and `backing` keys of its section): its contents
+// live off chip and each port group's on-chip SRAM is a set-associative cache of them
+// (models/memory/set_associative_cache.h: LRU, write-back, write-allocate). An access still
+// books its port slot; a hit's data is back `latency` cycles later, a miss's once its line has
+// come over the memory's one backing channel: issued after the tag check (`latency`), the line
+// starts after the backing latency and takes ceil(line_bytes / bytes_per_cycle) cycles of the
+// channel, which every miss and write-back of the memory shares (a calendar like the ports':
+// a busy channel delays the next fill). A dirty victim's write-back follows its fill on the
+// channel. Addresses: an access's word index (AccessExtension::words, else its bank `address`)
+// x the port group's word bytes, after the groups before it. The critical path charges a miss's
+// backing latency and line transfer to <memory>.backing, its wait for the channel to that
+// entry's port wait.
+//
 // The memory subsystems of the paper (memories/) derive from it: each adds its sizes, its
 // contents (backed by a models/ data structure) and its inventory. Contents are reached the way
 // TLM's direct memory interface reaches data: functionally and without time, through the link's
@@ -30,6 +43,7 @@
 #include <tlm>
 
 #include "models/config/architecture_config.h"
+#include "models/memory/set_associative_cache.h"
 #include "plumbing/access_chains.h"
 #include "plumbing/clock.h"
 #include "plumbing/critical_path_book.h"
@@ -47,12 +61,19 @@ struct AccessExtension : tlm::tlm_extension<AccessExtension> {
   std::int64_t address = SlotCalendar::kNoAddress;
   // If set, the transaction is these chains instead (count, dependent, group, address unused).
   const AccessChains* chains = nullptr;
+  // For a memory with a cache: the word index of each access of a run (`count` of them), when
+  // they are not `address` and the words after it. Unused by an on-chip memory.
+  const std::vector<std::int64_t>* words = nullptr;
   // Set by the memory, for the critical path: when the last data would be back had no other
   // access contended for the ports (it is back at the returned delay), the port group of the
   // access that returned last, and the cycles its chain waited for its address to be known.
   std::int64_t uncontended_done = 0;
   int last_group = 0;
   int lead = 0;
+  // Of uncontended_done, the cycles misses added (backing latency and line transfers); of the
+  // delay, the cycles the last data waited for the backing channel. 0 without a cache.
+  std::int64_t backing_cycles = 0;
+  std::int64_t channel_wait = 0;
 
   tlm::tlm_extension_base* clone() const override { return new AccessExtension(*this); }
   void copy_from(const tlm::tlm_extension_base& other) override {
@@ -93,6 +114,18 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
     return groups_[static_cast<std::size_t>(group)].queue_cycles;
   }
   std::int64_t busy_port_cycles() const { return accesses(); }  // one issue cycle per access
+  // With a backing store: each port group's cache statistics (empty for an on-chip memory).
+  bool cached() const { return config_.cached(); }
+  std::vector<CacheStats> cache_stats() const { return cache_stats_; }
+  // The energy model's activity of its banks: a port group's data array (and, cached, the fills
+  // it takes, its tag array's lookups and updates, the bytes moved off chip).
+  static void add_activity(const std::string& memory, const std::vector<BankStats>& groups,
+                           const std::vector<CacheStats>& caches, std::vector<BankActivity>& out);
+  // A cache's tag array bank: its name (for the energy model) and its word (tag, valid, dirty
+  // and LRU bits).
+  static std::string tag_bank(const std::string& group) { return group + "_tags"; }
+  // Invalidates the caches: a task's contents are new.
+  void start_task(TaskContext& task) override;
   // Declares each port group's busy signal, <memory>.<group>.busy (the ports issuing in a
   // cycle), in a VCD, and keeps the history that port_changes() gives after the run. Only for a
   // run that writes a VCD; SystemC's tracer sees a constant 0, the changes are written after.
@@ -109,7 +142,9 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
 
  protected:
   // `m` with every SRAM bank built at this memory's ports and word banks, whose keys are under
-  // the config `section` (architecture.memories.NAME), so that ports and banks cost area.
+  // the config `section` (architecture.memories.NAME), so that ports and banks cost area. With a
+  // backing store each port group's bank (named as the group, in the groups' order) becomes its
+  // cache's data array, of the same word, plus its tag array: the contents are off chip.
   ModuleDesign ported(ModuleDesign m, const std::string& section) const;
   // Throws the config's one-line error (KeyError on `key`) if `count` entries need IDs wider
   // than `bits`: a memory is not built with more entries than its IDs can name.
@@ -121,7 +156,11 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   // Books one access of `group` in the first free slot from cycle `from`, counting the cycles
   // it issues after `earliest` as queueing; returns the cycle its data is back.
   std::int64_t book(int group, std::int64_t from, std::int64_t earliest, std::int64_t address,
-                    bool write);
+                    bool write, std::int64_t word = SlotCalendar::kNoAddress);
+  // A cached access issued at `start`: hit or miss, its line over the backing channel; returns
+  // the cycle its data is back and sets miss_cycles_ and channel_wait_.
+  std::int64_t cached_access(int group, std::int64_t start, std::int64_t word, bool write);
+  void build_caches();  // from the layout ported() found, on the first access
   std::string port_signal(std::size_t group) const;  // its VCD name
   std::int64_t book_run(AccessExtension& ext, bool write, std::int64_t arrival);
   std::int64_t book_chains(AccessExtension& ext, std::int64_t arrival);
@@ -133,6 +172,15 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   std::vector<int> started_;  // book_chains' chains begun per group, kept to avoid reallocating
   std::unique_ptr<PortHistory> history_;  // with a VCD only
   std::vector<unsigned> traced_zero_;     // what SystemC's tracer sees of each group
+  // With a backing store: per port group its cache and its statistics, and the layout of the
+  // groups' words in the backing store (word bytes and first byte, found by ported(): mutable,
+  // as inventory() is const).
+  std::vector<SetAssociativeCache> caches_;
+  std::vector<CacheStats> cache_stats_;
+  mutable std::vector<std::int64_t> word_bytes_, group_base_;
+  std::unique_ptr<SlotCalendar> channel_;
+  std::int64_t transfer_cycles_ = 0;
+  std::int64_t miss_cycles_ = 0, channel_wait_ = 0;  // of the last book()
 };
 
 // The port groups of the hash-grid memories: the Grid Memory and the Linked Memory.
@@ -148,6 +196,7 @@ class MemoryLink {
   struct Booking {
     std::int64_t arrival = 0, done = 0, uncontended_done = 0;
     int group = 0, lead = 0;
+    std::int64_t backing_cycles = 0, channel_wait = 0;
   };
 
   MemoryLink(const char* name, std::string memory)
@@ -170,11 +219,16 @@ class MemoryLink {
   // is back; independent: as the group's ports allow) and waits until the last one's data is
   // back. Returns the cycles it took.
   std::int64_t access(const Clock& clock, int group, int count, bool dependent, bool write);
+  // The same, each access at its word (`words`: one per access), which a cached memory needs
+  // to know what hits; an on-chip memory times it as access().
+  std::int64_t access_words(const Clock& clock, int group, const std::vector<std::int64_t>& words,
+                            bool dependent, bool write);
   // Issues every chain at once and waits until the last data is back. Returns the cycles taken.
   std::int64_t access_chains(const Clock& clock, const AccessChains& chains);
   // The same without waiting: books the accesses from now and returns the cycle the last data
   // is back, so the caller can do other work meanwhile (and wait for it when it needs the data).
-  std::int64_t reserve(const Clock& clock, int group, int count, bool dependent, bool write);
+  std::int64_t reserve(const Clock& clock, int group, int count, bool dependent, bool write,
+                       const std::vector<std::int64_t>* words = nullptr);
   std::int64_t reserve_chains(const Clock& clock, const AccessChains& chains);
   // The timing of the last transaction (read it before anything else can use the link).
   const Booking& last_booking() const { return last_; }
@@ -194,8 +248,10 @@ class MemoryLink {
   struct GroupEntries {
     int memory, port_wait;
     std::string where;
+    int backing = -1, backing_wait = -1;  // <memory>.backing, made on a miss's first charge
+    std::string backing_where;
   };
-  const GroupEntries& entries(int group);
+  GroupEntries& entries(int group);
 
   std::string memory_;
   // One payload, reused: constructing one allocates its extension array. The memory's

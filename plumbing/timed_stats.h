@@ -38,13 +38,28 @@ struct BankStats {
   static const StatTable<BankStats>& table();
 };
 
+// The cache of one port group of a memory with a backing store (MemoryPortsConfig::cache).
+// `unaddressed` accesses came without a word address: the cache cannot place them, so they are
+// timed as hits and left out of the hit rate (a requester that should say its words and does
+// not shows here).
+struct CacheStats {
+  std::string group;
+  std::int64_t hits = 0, misses = 0, writebacks = 0, unaddressed = 0;
+  std::int64_t backing_bytes = 0;  // line fills and write-backs over the backing channel
+  std::int64_t fill_words = 0;     // words written into the cache's data array by fills
+  double hit_rate() const {
+    return hits + misses > 0 ? static_cast<double>(hits) / static_cast<double>(hits + misses) : 0.0;
+  }
+};
+
 struct MemoryStats {
   std::string name;
   int ports = 0;
   int latency = 0;
   std::vector<BankStats> banks;
   std::int64_t queue_cycles = 0;
-  std::int64_t run_cycles = 0;  // the run's simulated cycles, for the utilisation
+  std::int64_t run_cycles = 0;     // the run's simulated cycles, for the utilisation
+  std::vector<CacheStats> caches;  // per port group, for a memory with a backing store
 
   static const StatTable<MemoryStats>& table();
   // One port group's share: `banks` only that group, its queueing, the same ports and latency.

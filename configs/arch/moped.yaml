@@ -21,8 +21,10 @@
 #    reading mbr_tree.nn_leaves = 2 leaf records (ours; kernel MbrTreeIndex, so `plan` plans alike).
 #    On 10 drone / ViperX 300 tasks it keeps 0.99 / 0.91 of the exact nearest answers (1 leaf:
 #    0.93 / 0.74); neighbourhoods stay exact.
-#  - not modelled: the multi-level cache (every record read goes to its on-chip memory, one
-#    cycle, which a cache could only match). Said in docs/model/prior-accelerators.md.
+#  - records on chip: every record read goes to its on-chip memory, one cycle. MOPED's records
+#    off chip behind a cache are a condition of the study moped-conditions, set on the tree
+#    memory: architecture.memories.exploration_tree.cache {kb, ways, line_bytes} and .backing
+#    {latency, bytes_per_cycle} (plumbing/ported_memory.h); absent here.
 #  - two neighbour-search lanes and two collision-check units, as ScaleMPA's default, set here
 #    because parallelism 1 would otherwise give one of each. The MBR-tree's leaves hold the
 #    configurations, so the distance pool is left at one unit and the multipliers go to the

@@ -60,6 +60,11 @@ mux2_bit:
   area_um2: 1.125
   leakage_uw: 0.0088
   source: "assumption: a 2:1 multiplexer bit (or one decoder or arbiter gate) of 2.25 NAND2 equivalents at 0.5 um^2 each (the register_bit row's 28 nm NAND2), energy and leakage 0.3 of a 16-bit adder bit (adder16 row / 16); not calibrated"
+offchip_byte:
+  energy_pj: 162.5
+  area_um2: 0
+  leakage_uw: 0
+  source: "Horowitz ISSCC 2014: DRAM 1.3-2.6 nJ per 64-bit access (20-40 pJ per bit); the low end, 1.3 nJ / 8 bytes, not scaled (the DRAM is off this chip and not at its node); a cached memory's line fills and write-backs; no area or leakage on this chip; not calibrated"
 register_bit:
   write_pj: 0.004
   read_pj: 0

@@ -14,6 +14,46 @@
 
 namespace scalempa {
 
+// A cache in front of a memory whose contents live off chip (MemoryPortsConfig::backing): per
+// port group `kb` KB of `ways`-way set-associative lines of `line_bytes`, LRU, write-back with
+// write-allocate (plumbing/ported_memory.h). kb 0: no cache (the default: the memory is on-chip
+// SRAM and holds its contents itself; a sweep sets 0 for its on-chip points).
+struct MemoryCacheConfig {
+  int kb = 0;
+  int ways = 4;
+  int line_bytes = 64;
+
+  bool enabled() const { return kb > 0; }
+  template <class V>
+  void visit(V& v) {
+    v.integer("kb", kb, between(0, 1 << 16), "cache KB per port group (0: none, on-chip SRAM)");
+    v.integer("ways", ways, between(1, 64), "ways per set");
+    v.integer("line_bytes", line_bytes, between(4, 4096), "bytes per line (a power of two)");
+    v.check((line_bytes & (line_bytes - 1)) == 0, "line_bytes", "expected a power of two");
+    v.check(
+        static_cast<std::int64_t>(kb) * 1024 % (static_cast<std::int64_t>(ways) * line_bytes) == 0,
+        "ways", "kb x 1024 must be a whole number of sets of ways x line_bytes");
+  }
+};
+
+// The off-chip store behind a cached memory: a miss waits `latency` cycles, then its line
+// crosses one channel shared by the memory's port groups at `bytes_per_cycle` (so the line
+// takes ceil(line_bytes / bytes_per_cycle) cycles of it; a dirty victim's write-back as many).
+// latency 0: none (the default).
+struct MemoryBackingConfig {
+  int latency = 0;
+  double bytes_per_cycle = 0;
+
+  bool enabled() const { return latency > 0; }
+  template <class V>
+  void visit(V& v) {
+    v.integer("latency", latency, between(0, 100000),
+              "cycles from a miss to its first byte (0: no backing store)");
+    v.number("bytes_per_cycle", bytes_per_cycle, between(0, 4096),
+             "bytes per cycle of the shared backing channel");
+  }
+};
+
 struct MemoryPortsConfig {
   int ports = 2;    // accesses that can start per port group (Grid, Linked Memory) per cycle
   int latency = 1;  // cycles from issue to data (single-cycle on-chip SRAM)
@@ -21,13 +61,27 @@ struct MemoryPortsConfig {
   // (address % banks) cannot issue in the same cycle. 0 or 1: unbanked, the default (the paper
   // does not say the memories are banked).
   int banks = 0;
+  MemoryCacheConfig cache;
+  MemoryBackingConfig backing;
 
   template <class V>
   void visit(V& v) {
     v.integer("ports", ports, between(1, 64), "accesses issued per cycle per port group");
     v.integer("latency", latency, between(1, 1000), "cycles per access");
     v.integer("banks", banks, between(0, 64), "word banks per port group (0, 1: unbanked)");
+    // Absent: on-chip SRAM. A writer of the resolved config writes them only when given, so a
+    // design without them reports as before.
+    if (v.every_variant_section() || cache.enabled()) v.section("cache", cache);
+    if (v.every_variant_section() || backing.enabled()) v.section("backing", backing);
+    v.check(cache.enabled() == backing.enabled(), cache.enabled() ? "backing" : "cache",
+            cache.enabled() ? "a cache needs its backing store: backing: {latency, bytes_per_cycle}"
+                            : "a backing store needs its cache: cache: {kb, ways, line_bytes}");
+    v.check(!backing.enabled() || backing.bytes_per_cycle > 0, "backing",
+            "backing.bytes_per_cycle missing or 0 (the channel's bandwidth)");
+    v.check(backing.enabled() || backing.bytes_per_cycle == 0, "backing",
+            "backing.bytes_per_cycle without backing.latency");
   }
+  bool cached() const { return cache.enabled(); }
 };
 
 // The Exploration Tree Memory's capacity: one word per node (its configuration, parent, cost,

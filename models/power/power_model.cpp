@@ -233,6 +233,7 @@ RunActivity activity_between(const RunActivity& before, const RunActivity& after
   for (std::size_t i = 0; i < d.banks.size(); ++i) {
     d.banks[i].reads -= before.banks[i].reads;
     d.banks[i].writes -= before.banks[i].writes;
+    d.banks[i].offchip_bytes -= before.banks[i].offchip_bytes;
   }
   for (std::size_t i = 0; i < d.fifos.size(); ++i) {
     d.fifos[i].pushes -= before.fifos[i].pushes;
@@ -289,7 +290,13 @@ EnergyResult evaluate_energy(const AreaResult& area, const TechTable& t, const R
     OperationCounts& o = ops[it->second.first->name];
     o.sram_reads += static_cast<double>(b.reads);
     o.sram_writes += static_cast<double>(b.writes);
-    memory_pj[it->second.first->name] += b.reads * bank.read_pj + b.writes * bank.write_pj;
+    if (b.offchip_bytes > 0 && !given(t.offchip_byte.energy_pj)) {
+      throw KeyError("architecture.tech.offchip_byte",
+                     "missing: " + b.memory + " moves bytes to its backing store");
+    }
+    memory_pj[it->second.first->name] +=
+        b.reads * bank.read_pj + b.writes * bank.write_pj +
+        static_cast<double>(b.offchip_bytes) * t.offchip_byte.energy_pj;
   }
 
   for (const ModuleArea& m : area.modules) {

@@ -149,6 +149,7 @@ AreaResult evaluate_area(const Design& design, const TechTable& tech);
 struct BankActivity {
   std::string memory, bank;
   std::int64_t reads = 0, writes = 0;
+  std::int64_t offchip_bytes = 0;  // moved to or from a cached memory's backing store
 };
 
 struct FifoActivity {

@@ -179,6 +179,9 @@ struct TechTable {
   // One bit of a 2:1 multiplexer (or one gate of a decoder or arbiter): the select logic of
   // memories tiled from several macros or banks.
   LogicPrimitive mux2_bit;
+  // One byte moved between a cached memory and its off-chip backing store (energy per byte; no
+  // area or leakage on this chip): the DRAM access and its interface.
+  LogicPrimitive offchip_byte;
   SequentialPrimitive register_bit, fifo_bit, lfsr16;
   SramOrganisation sram_macro;
   std::vector<SramRow> sram;  // single-port macros
@@ -203,6 +206,9 @@ struct TechTable {
     v.section("adder16", adder16);
     v.section("comparator16", comparator16);
     v.section("mux2_bit", mux2_bit);
+    // Optional, and not written into a resolved config (so reports of designs without a cached
+    // memory stay as they were): a cached memory's energy needs it (power_model.cpp says so).
+    if (v.every_variant_section()) v.section("offchip_byte", offchip_byte);
     v.section("register_bit", register_bit);
     v.section("fifo_bit", fifo_bit);
     v.section("lfsr16", lfsr16);
@@ -214,6 +220,7 @@ struct TechTable {
     v.check(adder16.complete(), "adder16", absent);
     v.check(comparator16.complete(), "comparator16", absent);
     v.check(mux2_bit.complete(), "mux2_bit", absent);
+    v.check(!given(offchip_byte.energy_pj) || offchip_byte.complete(), "offchip_byte", absent);
     v.check(register_bit.complete(), "register_bit", absent);
     v.check(fifo_bit.complete(), "fifo_bit", absent);
     v.check(lfsr16.complete(), "lfsr16", absent);

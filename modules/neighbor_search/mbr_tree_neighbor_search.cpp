@@ -113,7 +113,9 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
                        (L + 1) * static_cast<std::int64_t>(internal_words_) * word_bits_});
     m.parts.push_back(
         {"mbr best-first queues", Primitive::kFifoBit, L * 4 * fanout_ * (32 + kIdBits)});
-    // The records, for a full Exploration Tree Memory.
+    // The records, for a full Exploration Tree Memory; off chip with it when it has a backing
+    // store (its cache holds them).
+    if (ctx_.arch.memories.exploration_tree.cached()) return m;
     const std::int64_t nodes = ctx_.arch.memories.exploration_tree.nodes;
     const std::int64_t records = MbrTreeIndex::max_records(nodes, fanout_);
     const std::int64_t m_fill = std::max(2, fanout_ / 2);
@@ -143,21 +145,25 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
     actions_.count(bound_, t.stats.bound_evals - bound0);
     // Kept before waiting: another lane's query replaces the index's record of the last one.
     const std::vector<MbrTreeIndex::Read> reads = index_->last_traversal();
+    std::vector<std::int64_t> at;  // the words read
     if (nearest) {
       for (const MbrTreeIndex::Read& r : reads) {
-        tree_memory.access(ctx_.clock, 0, words(r.leaf), false, false);
+        at.clear();
+        add_words(r.record, r.leaf, at);
+        tree_memory.access_words(ctx_.clock, 0, at, false, false);
         ctx_.clock.wait(evaluate_cycles(r.entries));
       }
     } else {
       std::size_t i = 0;
       while (i < reads.size()) {
         const int depth = reads[i].depth;
-        int count = 0, entries = 0;
+        int entries = 0;
+        at.clear();
         for (; i < reads.size() && reads[i].depth == depth; ++i) {
-          count += words(reads[i].leaf);
+          add_words(reads[i].record, reads[i].leaf, at);
           entries += reads[i].entries;
         }
-        tree_memory.access(ctx_.clock, 0, count, false, false);
+        tree_memory.access_words(ctx_.clock, 0, at, false, false);
         ctx_.clock.wait(evaluate_cycles(entries));
       }
     }
@@ -166,6 +172,13 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
 
  private:
   int words(bool leaf) const { return leaf ? leaf_words_ : internal_words_; }
+  // Record r's words in the Exploration Tree Memory: after the tree's node words, a record in
+  // every internal_words_ (the larger kind), for a cached memory to know its lines.
+  void add_words(int record, bool leaf, std::vector<std::int64_t>& out) const {
+    const std::int64_t first = ctx_.arch.memories.exploration_tree.nodes +
+                               static_cast<std::int64_t>(record) * internal_words_;
+    for (int w = 0; w < words(leaf); ++w) out.push_back(first + w);
+  }
   std::int64_t evaluate_cycles(std::int64_t entries) const {
     return ceil_div(entries * std::max(1, dof_), multipliers_);
   }
@@ -188,8 +201,11 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
         const std::int64_t t0 = ctx_.clock.now();
         StageBusy busy(insert_stage_);
         std::int64_t compute = 0;
+        std::vector<std::int64_t> at;
         for (int r : path) {
-          tree_memory.access(ctx_.clock, 0, words(index_->leaf(r)), false, false);
+          at.clear();
+          add_words(r, index_->leaf(r), at);
+          tree_memory.access_words(ctx_.clock, 0, at, false, false);
           if (!index_->leaf(r)) {
             const std::int64_t cycles = evaluate_cycles(index_->entries(r));
             actions_.count(margin_, index_->entries(r));
@@ -206,9 +222,9 @@ class MbrTreeNeighborSearch : public NeighborSearchModule {
           insert_unit_->charge_service(ctx_.clock.now());
           compute += cycles;
         }
-        int count = 0;
-        for (int r : written) count += words(index_->leaf(r));
-        tree_memory.access(ctx_.clock, 0, count, false, true);
+        at.clear();
+        for (int r : written) add_words(r, index_->leaf(r), at);
+        tree_memory.access_words(ctx_.clock, 0, at, false, true);
         insert_unit_->add_busy(compute);
         ctx_.trace.record(batch, "neighbor_search", insert_stage_, "mbr insert", t0,
                           ctx_.clock.now());

@@ -216,6 +216,27 @@ void TreeRefinementModule::drain_checks() {
   responses_.clear();
 }
 
+std::vector<std::int64_t> TreeRefinementModule::node_words(const std::vector<int>& ids) {
+  return {ids.begin(), ids.end()};  // a node is one word of the Exploration Tree Memory
+}
+
+void TreeRefinementModule::rewrite_words(const std::vector<int>& rewires, int updated,
+                                         std::vector<std::int64_t>& words) {
+  // Each rewire's parent pointer, then each node whose cost changed, read and written: the
+  // rewired nodes and their subtrees, breadth first (the kernel gives their count, not which).
+  words.assign(rewires.begin(), rewires.end());
+  const ExplorationTree& tree = task().kernel.tree();
+  std::vector<int> queue(rewires.begin(), rewires.end());
+  for (std::size_t i = 0; i < queue.size() && static_cast<int>(i) < updated; ++i) {
+    words.push_back(queue[i]);
+    words.push_back(queue[i]);
+    for (int child : tree[queue[i]].children) queue.push_back(child);
+  }
+  // Counts the kernel's; a node it counted twice (in two rewired subtrees) is not found twice.
+  while (words.size() < rewires.size() + 2 * static_cast<std::size_t>(updated))
+    words.push_back(SlotCalendar::kNoAddress);
+}
+
 void TreeRefinementModule::refine(Candidate& c, CriticalPath& path) {
   TaskContext& t = task();
   const std::int64_t t0 = ctx_.clock.now();
@@ -223,7 +244,7 @@ void TreeRefinementModule::refine(Candidate& c, CriticalPath& path) {
   const int k = static_cast<int>(c.near.size());
   const int width = ctx_.arch.tree_refinement.cost_units;
   // Costs of X_near from the Exploration Tree Memory, cost-to-come adds, and the ordering.
-  tree_memory.access(ctx_.clock, 0, k, false, false);
+  tree_memory.access_words(ctx_.clock, 0, node_words(c.near), false, false);
   const int log_k = k > 1 ? static_cast<int>(std::ceil(std::log2(k))) : 1;
   // Cost-to-come and ordering; then per neighbour the rewire cost and its comparison.
   actions_.count(cost_add_, 2 * k);
@@ -263,9 +284,10 @@ void TreeRefinementModule::commit(std::int64_t index, std::vector<Candidate>& ba
   // Grid Search Engine inserts the node into the node grid (another memory), and nothing of
   // the commit reads them back. The commit ends when the last write is done.
   std::int64_t written = t0;
-  MemoryLink::Booking last_write;  // the write whose data is done last
+  MemoryLink::Booking last_write;   // the write whose data is done last
+  std::vector<std::int64_t> words;  // the nodes each booking writes (a cached memory's lines)
   const auto book_write = [&](int count) {
-    const std::int64_t done = tree_memory.reserve(ctx_.clock, 0, count, false, true);
+    const std::int64_t done = tree_memory.reserve(ctx_.clock, 0, count, false, true, &words);
     if (done >= written) {
       written = done;
       last_write = tree_memory.last_booking();
@@ -275,6 +297,7 @@ void TreeRefinementModule::commit(std::int64_t index, std::vector<Candidate>& ba
     if (!c.alive) continue;
     const int id = t.kernel.add_node(c);
     if (id < 0) break;  // the Exploration Tree Memory is full (the kernel ends the task)
+    words.assign(1, id);
     book_write(1);
     if (!engine->insert(id)) {
       t.kernel.report_memory_full();
@@ -284,7 +307,10 @@ void TreeRefinementModule::commit(std::int64_t index, std::vector<Candidate>& ba
     actions_.count(cost_update_, updated);
     // Each rewire writes a parent pointer; each node whose cost changed is read and written.
     const int rewrites = static_cast<int>(c.rewires.size()) + 2 * updated;
-    if (rewrites > 0) book_write(rewrites);
+    if (rewrites > 0) {
+      rewrite_words(c.rewires, updated, words);
+      book_write(rewrites);
+    }
     commit_unit_->work(ctx_.clock, 1 + static_cast<std::int64_t>(c.rewires.size()));
     if (t.kernel.near_goal(c))
       t.kernel.connect_goal(c, check({{c.x_new, t.kernel.task().goal}}, control_path_, c.batch)[0]);
@@ -347,7 +373,10 @@ bool TreeRefinementModule::revalidate(std::int64_t batch, std::vector<Candidate>
   const std::int64_t pairs = t.stats.stale_checks - checks_before;
   // The nodes committed since the view are read once and streamed past every candidate: one
   // distance per cycle on the validation unit.
-  tree_memory.access(ctx_.clock, 0, fresh, false, false);
+  std::vector<std::int64_t> words;
+  for (int id = t.kernel.view(batch).visible; id < t.kernel.tree().size(); ++id)
+    words.push_back(id);
+  tree_memory.access_words(ctx_.clock, 0, words, false, false);
   actions_.count(stale_check_, pairs);
   validate_unit_->work(ctx_.clock, std::max<std::int64_t>(1, pairs));
   ctx_.trace.record(batch, "tree_refinement", validate_stage_, stale ? "stale: replay" : "fresh",

@@ -70,6 +70,12 @@ class TreeRefinementModule : public TreeRefinementIf {
   // since its view and, if stale, sends its samples through the front again. True if it did.
   bool revalidate(std::int64_t batch, std::vector<Candidate>& candidates);
   void refine(Candidate& c, CriticalPath& path);
+  // The Exploration Tree Memory words of nodes `ids`, and those a commit's rewires write (the
+  // parent pointers of `rewires`, then the `updated` nodes whose cost changed, each read and
+  // written), for a memory with a cache to know which lines it touches.
+  static std::vector<std::int64_t> node_words(const std::vector<int>& ids);
+  void rewrite_words(const std::vector<int>& rewires, int updated,
+                     std::vector<std::int64_t>& words);
   void commit(std::int64_t index, std::vector<Candidate>& batch);
 
   // Collision checks through Collision Check, at most max_in_flight_ outstanding. Results of

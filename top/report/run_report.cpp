@@ -6,12 +6,42 @@
 #include <sstream>
 
 #include "models/power/power_model.h"
+#include "plumbing/ported_memory.h"
 #include "top/report/critical_path_report.h"
 
 namespace scalempa {
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+// A memory with a backing store: its caches' hits and misses, per port group and in total, and
+// the bytes its backing channel moved (their energy at the tech table's offchip_byte).
+Json cache_json(const MemoryStats& m, const ArchitectureConfig& a) {
+  CacheStats total{"total"};
+  Json groups = Json::array();
+  const auto one = [](const CacheStats& c) {
+    return Json{{"group", c.group},
+                {"hits", c.hits},
+                {"misses", c.misses},
+                {"hit_rate", c.hit_rate()},
+                {"writebacks", c.writebacks},
+                {"unaddressed", c.unaddressed},
+                {"backing_bytes", c.backing_bytes}};
+  };
+  for (const CacheStats& c : m.caches) {
+    groups.push_back(one(c));
+    total.hits += c.hits;
+    total.misses += c.misses;
+    total.writebacks += c.writebacks;
+    total.unaddressed += c.unaddressed;
+    total.backing_bytes += c.backing_bytes;
+  }
+  Json j = one(total);
+  j.erase("group");
+  j["offchip_pj_per_byte"] = a.tech.offchip_byte.energy_pj;
+  j["groups"] = groups;
+  return j;
+}
 
 double ms(std::int64_t cycles, double mhz) {
   return static_cast<double>(cycles) / (mhz * 1000.0);
@@ -32,7 +62,7 @@ void add_area_and_power(const RunConfig& config, const Workload& workload, const
   // The memory subsystems' banks and the modules' read-only tables.
   for (const auto* group : {&sim.memories, &sim.rom_banks}) {
     for (const MemoryStats& m : *group)
-      for (const BankStats& b : m.banks) act.banks.push_back({m.name, b.name, b.reads, b.writes});
+      PortedMemory::add_activity(m.name, m.banks, m.caches, act.banks);
   }
   for (const FifoStats& f : sim.fifos) act.fifos.push_back({f.name, f.writes, f.reads});
   act.cycles = sim.total_cycles;
@@ -135,6 +165,7 @@ Json run_report(const RunConfig& config, const Workload& workload, const SimRunR
     for (const BankStats& b : m.banks) busiest = std::max(busiest, b.reads + b.writes);
     const double b = static_cast<double>(busiest) / m.ports;
     memories.push_back(MemoryStats::table().to_json(m));
+    if (!m.caches.empty()) memories.back()["cache"] = cache_json(m, config.architecture);
     memory[m.name] = b;
     if (b > memory_bound) memory_bound = b;
     if (b > bound) {

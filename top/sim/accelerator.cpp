@@ -253,8 +253,7 @@ RunActivity Accelerator::activity_so_far() const {
       a.banks.push_back({module, b.name, b.reads, b.writes});
   }
   for (const PortedMemory* m : built_memories_)
-    for (const BankStats& b : m->port_groups())
-      a.banks.push_back({m->name(), b.name, b.reads, b.writes});
+    PortedMemory::add_activity(m->name(), m->port_groups(), m->cache_stats(), a.banks);
   for (const FifoProbe* f : ctx_.fifos()) {
     const FifoStats s = f->stats();
     a.fifos.push_back({s.name, s.writes, s.reads});
@@ -321,8 +320,8 @@ SimRunResult Accelerator::collect() const {
     if (!roms.empty()) r.rom_banks.push_back({module, 0, 0, roms, 0});
   }
   for (const PortedMemory* m : built_memories_)
-    r.memories.push_back(
-        {m->name(), m->ports(), m->latency(), m->port_groups(), m->queue_cycles(), r.total_cycles});
+    r.memories.push_back({m->name(), m->ports(), m->latency(), m->port_groups(), m->queue_cycles(),
+                          r.total_cycles, m->cache_stats()});
   return r;
 }
 
