@@ -15,6 +15,8 @@ PortedMemory::PortedMemory(sc_core::sc_module_name name, const MemoryPortsConfig
   for (auto& b : groups) {
     groups_.push_back({std::move(b), 0, 0, 0});
     calendars_.emplace_back(config.ports, interleave_ways());
+    // Each snapshot of the activity has the same banks, before the first access too.
+    if (config.cached()) cache_stats_.push_back({groups_.back().name});
   }
   socket.register_b_transport(this, &PortedMemory::b_transport);
 }
@@ -102,11 +104,8 @@ void PortedMemory::build_caches() {
   if (word_bytes_.empty()) (void)inventory();  // finds the groups' layout
   const MemoryCacheConfig& c = config_.cache;
   caches_.clear();
-  cache_stats_.clear();
-  for (const BankStats& g : groups_) {
+  for (std::size_t g = 0; g < groups_.size(); ++g)
     caches_.emplace_back(static_cast<std::int64_t>(c.kb) * 1024, c.ways, c.line_bytes);
-    cache_stats_.push_back({g.name});
-  }
   channel_ = std::make_unique<SlotCalendar>(1, 1);
   transfer_cycles_ = static_cast<std::int64_t>(
       std::ceil(static_cast<double>(c.line_bytes) / config_.backing.bytes_per_cycle - 1e-9));
