@@ -50,8 +50,7 @@ TEST_F(BadCacheInput, CacheKeysOutOfRange) {
   expect_key_rejected(cat(kBacked, {"--set", kTree + "cache.kb=-1"}), kTree + "cache.kb");
   expect_key_rejected(cat(cat(kCached, kBacked), {"--set", kTree + "cache.ways=0"}),
                       kTree + "cache.ways");
-  expect_key_rejected(*this,
-                      cat(kCached, {"--set", kTree + "backing.latency=100", "--set",
+  expect_key_rejected(cat(kCached, {"--set", kTree + "backing.latency=100", "--set",
                                     kTree + "backing.bytes_per_cycle=-2"}),
                       kTree + "backing.bytes_per_cycle");
 }
