@@ -11,7 +11,8 @@
 //                          conditions that matter most, as the tree grows
 // The ledger row "speed-up over MOPED (4.7-44.4x)" holds when some measured condition's interval
 // lies at or above 4.7x, and names the conditions; else it is not reproduced, with the largest
-// measured speed-up as the cause.
+// measured speed-up as the cause. A row where either design's tasks ended with a memory full is
+// no evidence either way (its latency is not that of the samples asked for).
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -110,14 +111,20 @@ std::vector<EvalPart> parts(const std::vector<EvalSetting>& settings, const std:
   if (!drone.empty()) {
     StudiedValues v;
     v.keys = kConditionKeys;
+    // Memories that hold the largest tree: 65,536 nodes in the tree memory, and ScaleMPA's
+    // node grid four times its default (a 16,000-sample tree fills the default's at ~6,900
+    // nodes, which would end its tasks `memory_full`, early and cheap).
     for (const char* k : {"planner.termination", "planner.max_iterations",
-                          "architecture.memories.exploration_tree.nodes"})
+                          "architecture.memories.exploration_tree.nodes",
+                          "architecture.memories.multires_hash_grid.entries",
+                          "architecture.memories.multires_hash_grid.linked_chunks"})
       v.keys.emplace_back(k);
     for (const std::string& budget : tree_budgets()) {
       for (const Condition& c : conditions()) {
         if (!in_tree_part(c)) continue;
         std::vector<std::string> values = condition_values(c);
-        for (const char* x : {"budget", budget.c_str(), "65536"}) values.emplace_back(x);
+        for (const char* x : {"budget", budget.c_str(), "65536", "4096", "4096"})
+          values.emplace_back(x);
         v.values.push_back(values);
         v.names.push_back(std::string(c.name) + "@" + budget);
       }
@@ -132,6 +139,17 @@ std::pair<std::string, std::string> split_label(const std::string& value) {
   const auto at_sign = value.find('@');
   if (at_sign == std::string::npos) return {value, ""};
   return {value.substr(0, at_sign), value.substr(at_sign + 1)};
+}
+
+// The solved tasks of a run report that ended because a memory was full (a path found, then
+// the tree stopped growing: their latency is not that of the samples asked for), or null. A
+// task that filled a memory before any path is unsolved, and the pairing leaves it out.
+Json memory_full_tasks(const Json& r) {
+  if (!r.is_object() || !r.contains("tasks")) return nullptr;
+  int n = 0;
+  for (const Json& t : r["tasks"])
+    n += t.value("termination", "") == "memory_full" && t.value("success", false);
+  return n;
 }
 
 // The Exploration Tree Memory's cache statistics of a run report, or nulls.
@@ -174,6 +192,12 @@ void summarize(const std::string& dir, const std::vector<EvalPart>& ps, Json& ev
       o["latency_ms_mean"] = at(r, {"summary", "latency_ms", "mean"});
       o["iterations_mean"] = at(r, {"summary", "iterations_mean"});
       o["nodes_mean"] = task_mean(r, "nodes");
+      // Both designs' solved tasks that ended with a memory full: a row with any is no evidence.
+      const Json full = memory_full_tasks(r);
+      const Json ref_full = ref != reference.end() ? memory_full_tasks(ref->second) : Json(nullptr);
+      o["memory_full_tasks"] = full.is_number() && ref_full.is_number()
+                                   ? Json(full.get<int>() + (self ? 0 : ref_full.get<int>()))
+                                   : Json(nullptr);
       o["cycles_per_iteration"] =
           ratio(task_mean(r, "cycles"), at(r, {"summary", "iterations_mean"}));
       o["speedup"] = self ? Json(nullptr) : geomean(c, "latency_ms");
@@ -220,7 +244,7 @@ void claims(const Json& evaluation, std::vector<Claim>& out) {
   std::vector<const Json*> measured, holding;
   const Json* as_configured = nullptr;
   for (const Json& r : rows) {
-    if (!r["speedup"].is_number()) continue;
+    if (!r["speedup"].is_number() || r["memory_full_tasks"] != 0) continue;
     measured.push_back(&r);
     if (low_end(r) >= kPaperLow) holding.push_back(&r);
     if (r["condition"] == "approx/on-chip" && r["budget"].is_null() &&
@@ -262,11 +286,11 @@ std::string markdown(const Json& evaluation) {
         "bytes per cycle), paired per task over the tasks both solved, with its 95% interval; "
         "the tree memory's hit rate and the bytes its backing channel moved; area and energy "
         "of the condition's design.\n\n"
-     << markdown_table(
-            evaluation["moped_conditions"],
-            {"robot", "setting", "condition", "budget", "nodes_mean", "cycles_per_iteration",
-             "speedup", "speedup_ci95", "both_solved", "tree_hit_rate", "backing_mb", "area_mm2",
-             "energy_per_plan_uj", "energy_efficiency_ratio"});
+     << markdown_table(evaluation["moped_conditions"],
+                       {"robot", "setting", "condition", "budget", "nodes_mean",
+                        "memory_full_tasks", "cycles_per_iteration", "speedup", "speedup_ci95",
+                        "speedup_per_iteration", "both_solved", "tree_hit_rate", "backing_mb",
+                        "area_mm2", "energy_per_plan_uj", "energy_efficiency_ratio"});
   return md.str();
 }
 
