@@ -29,11 +29,23 @@ std::vector<TunableResource> PortedMemory::tunables() const {
     name.resize(name.size() - suffix.size());
   const std::string section = "memories." + name;
   // Latency is no throughput: doubling it costs time whether or not the memory binds.
-  return {{section + ".ports", {basename()}, ""},
-          {section + ".latency",
-           {},
-           "timing, not hardware (the same macros; more latency buys no throughput)"},
-          {section + ".banks", {basename()}, ""}};
+  std::vector<TunableResource> out = {
+      {section + ".ports", {basename()}, ""},
+      {section + ".latency",
+       {},
+       "timing, not hardware (the same macros; more latency buys no throughput)"},
+      {section + ".banks", {basename()}, ""}};
+  if (cached()) {
+    // More cache costs its SRAM; the backing channel is off this chip (its bytes cost energy,
+    // its width no area here).
+    out.push_back({section + ".cache.kb", {basename()}, ""});
+    out.push_back({section + ".backing.bytes_per_cycle",
+                   {basename()},
+                   "off chip: the channel's width costs no area on this chip (its bytes cost "
+                   "offchip_byte energy)"});
+    out.push_back({section + ".backing.latency", {}, "timing, off chip"});
+  }
+  return out;
 }
 
 ModuleDesign PortedMemory::ported(ModuleDesign m, const std::string& section) const {
