@@ -26,9 +26,9 @@ struct MemoryCacheConfig {
   bool enabled() const { return kb > 0; }
   template <class V>
   void visit(V& v) {
-    v.integer("kb", kb, between(0, 1 << 16), "cache KB per port group (0: none, on-chip SRAM)");
+    v.integer("kb", kb, between(0, 1 << 14), "cache KB per port group (0: none, on-chip SRAM)");
     v.integer("ways", ways, between(1, 64), "ways per set");
-    v.integer("line_bytes", line_bytes, between(4, 4096), "bytes per line (a power of two)");
+    v.integer("line_bytes", line_bytes, between(16, 4096), "bytes per line (a power of two)");
     v.check((line_bytes & (line_bytes - 1)) == 0, "line_bytes", "expected a power of two");
     v.check(
         static_cast<std::int64_t>(kb) * 1024 % (static_cast<std::int64_t>(ways) * line_bytes) == 0,
@@ -80,6 +80,8 @@ struct MemoryPortsConfig {
             "backing.bytes_per_cycle missing or 0 (the channel's bandwidth)");
     v.check(backing.enabled() || backing.bytes_per_cycle == 0, "backing",
             "backing.bytes_per_cycle without backing.latency");
+    v.check(backing.bytes_per_cycle == 0 || backing.bytes_per_cycle >= 0.01, "backing",
+            "backing.bytes_per_cycle below 0.01 (a line would take longer than any run)");
   }
   bool cached() const { return cache.enabled(); }
 };
