@@ -51,6 +51,8 @@ struct MemoryBackingConfig {
               "cycles from a miss to its first byte (0: no backing store)");
     v.number("bytes_per_cycle", bytes_per_cycle, between(0, 4096),
              "bytes per cycle of the shared backing channel");
+    v.check(bytes_per_cycle == 0 || bytes_per_cycle >= 0.01, "bytes_per_cycle",
+            "below 0.01 (a line would take longer than any run)");
   }
 };
 
@@ -80,8 +82,6 @@ struct MemoryPortsConfig {
             "backing.bytes_per_cycle missing or 0 (the channel's bandwidth)");
     v.check(backing.enabled() || backing.bytes_per_cycle == 0, "backing",
             "backing.bytes_per_cycle without backing.latency");
-    v.check(backing.bytes_per_cycle == 0 || backing.bytes_per_cycle >= 0.01, "backing",
-            "backing.bytes_per_cycle below 0.01 (a line would take longer than any run)");
   }
   bool cached() const { return cache.enabled(); }
 };
