@@ -374,11 +374,12 @@ recipe_evaluate-k50-accelerator() {
     --parts accelerator
 }
 recipe_evaluate-k10() { evaluate_into docs/results/evaluation/report-k10.md --tasks-per-setting 10 -j 2; }
-# Every part and study at K = 20: the report and the claims ledger of the same run.
+# Every part and study at K = 20 but cpu-ompl (OMPL's RRT* runs its whole budget, a third of the
+# host time, and no claim reads it): the report and the claims ledger of the same run.
 recipe_evaluate-k20() {
   local dir
   dir=$(fresh_dir "evaluate-report-k20")
-  run_in "$dir" "scalempa evaluate --tasks-per-setting 20 -j 2 --out eval --no-plots" > /dev/null
+  run_in "$dir" "scalempa evaluate --tasks-per-setting 20 -j 2 --parts accelerator,moped,racod,cpu-tree,cpu-tree-brute,cpu-grid,cpu-grid-serial,ablation,multires,dse-parallelism,dse-memory,dse-levels,scaling,moped-conditions,multires-conditions,t3-conditions,nn-exactness,power --out eval --no-plots" > /dev/null
   cp "$dir/eval/report.md" "$docs/docs/results/evaluation/report-k20.md"
   cp "$dir/eval/claims.md" "$docs/docs/results/evaluation/claims.md"
 }
