@@ -19,14 +19,13 @@ std::string not_reproduced(const std::string& cause) {
 }
 
 std::string factor_shortfall(double g, double lo, double hi, int n, double paper) {
-  constexpr double kTolerance = 0.2;
   auto text = [](double x) {
     char b[32];
     std::snprintf(b, sizeof b, "%.3g", x);
     return std::string(b);
   };
   if (std::isnan(lo) || std::isnan(hi)) return "ours has no interval";
-  if (hi >= paper * (1 - kTolerance) && lo <= paper * (1 + kTolerance)) {
+  if (hi >= paper * (1 - kFactorTolerance) && lo <= paper * (1 + kFactorTolerance)) {
     if (lo >= paper / 2 && hi <= paper * 2) return "";
     return "the interval [" + text(lo) + ", " + text(hi) + "] (n " + std::to_string(n) +
            ") is too wide to tell";

@@ -18,6 +18,9 @@ namespace scalempa {
 // design-space sweeps).
 void paper_part_claims(const nlohmann::ordered_json& evaluation, std::vector<Claim>& out);
 
+// A factor (a speed-up) is met within 20%, the report's tolerance for factors.
+inline constexpr double kFactorTolerance = 0.2;
+
 // A factor `paper` (a speed-up) against ours, `g` with interval [lo, hi] over n tasks: empty when
 // ours reproduces it (the interval meets it within 20%, the report's tolerance for factors, and
 // is narrow enough to say so: within a factor of 2 of it), else why not, in words.

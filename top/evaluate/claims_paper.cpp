@@ -15,10 +15,8 @@ namespace scalempa {
 namespace {
 using Json = nlohmann::ordered_json;
 
-// A factor is met within 20%, a range when ours lies in the paper's widened by a factor of 2 at
-// both ends (the report's tolerances, evaluate_report.h).
-constexpr double kFactorTolerance = 0.2;
-
+// A range is met when ours lies in the paper's widened by a factor of 2 at both ends, a factor
+// within 20% (kFactorTolerance): the report's tolerances (evaluate_report.h).
 struct Ratio {
   double g = NAN, lo = NAN, hi = NAN;
   int n = 0;
@@ -44,11 +42,6 @@ std::string text(const Ratio& r, const std::string& unit = "x") {
   std::string t = num(r.g) + unit;
   if (r.resolved()) t += " [" + num(r.lo) + ", " + num(r.hi) + "]";
   return t + ", n " + std::to_string(r.n);
-}
-
-// The interval meets [lo, hi].
-bool overlaps(const Ratio& r, double lo, double hi) {
-  return r.resolved() && r.hi >= lo && r.lo <= hi;
 }
 
 // Per-setting values of `field` in `rows` (those `match` picks), with their settings.

@@ -12,12 +12,12 @@ EvalStudy power_study();
 
 const std::vector<EvalStudy>& evaluation_studies() {
   static const std::vector<EvalStudy> studies = {
-      scaling_study(),
-      moped_conditions_study(),
-      multires_conditions_study(),
-      t3_conditions_study(),
-      nn_exactness_study(),
-      power_study(),
+      scaling_study(),              // per-iteration cost as the tree and the map grow
+      moped_conditions_study(),     // the MOPED-like design's search, memory and tree size
+      multires_conditions_study(),  // multi-resolution on and off, finest cell, level ratio
+      t3_conditions_study(),        // grid collision check by obstacle count and size
+      nn_exactness_study(),         // the grid's nearest neighbours against the exact ones
+      power_study(),                // area, power and shares at the paper's design point
   };
   return studies;
 }

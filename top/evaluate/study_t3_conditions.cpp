@@ -22,8 +22,6 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr double kPaperT3 = 7.2;
-// A factor is met within 20% (the report's tolerance for the ablation's factors).
-constexpr double kFactorTolerance = 0.2;
 // Tasks per generated point of the obstacle study (its tasks are generated, not certified).
 constexpr int kGeneratedTasks = 6;
 
@@ -206,8 +204,7 @@ void t3_claims(const Json& e, std::vector<Claim>& out) {
       ++n_t3;
     }
   }
-  const double lo_band = kPaperT3 * (1 - kFactorTolerance),
-               hi_band = kPaperT3 * (1 + kFactorTolerance);
+  const double lo_band = kPaperT3 * (1 - kFactorTolerance);
   const bool ran = all && (*all)["speedup_ci95"].is_array();
   if (!ran) {
     c.verdict = "not run";
