@@ -147,8 +147,10 @@ void compare_hardware(const Json& e, Comparison& c) {
     power = 0;
     for (const auto& [k, v] : b["power_mw"].items()) power += v.get<double>();
   }
-  c.point("hardware", "area (mm²)", 0.88, area, Rule::kPercent20,
-          "the default design; 28 nm tables calibrated once against the paper's default design");
+  c.point(
+      "hardware", "area (mm²)", 0.88, area, Rule::kPercent20,
+      "the default design (2 ports per port group, larger memories); the table is calibrated at "
+      "the paper's design point, configs/arch/scalempa-paper.yaml, in the power study's rows");
   c.point("hardware", "power (mW)", 89.09, power, Rule::kPercent20,
           "on the breakdown's setting (" + cell(b.value("robot", Json())) + " " +
               cell(b.value("setting", Json())) + ")");
