@@ -6,6 +6,7 @@
 #include <string>
 
 #include "models/util/input_error.h"
+#include "models/util/integer_math.h"
 
 namespace scalempa {
 
@@ -62,7 +63,7 @@ ModuleDesign PortedMemory::ported(ModuleDesign m, const std::string& section) co
   for (const SramBank& b : m.banks) {
     for (std::size_t g = 0; g < groups_.size(); ++g) {
       if (b.bank != groups_[g].name) continue;
-      word_bytes_[g] = (b.word_bits + 7) / 8;
+      word_bytes_[g] = ceil_div(b.word_bits, 8);
       group_bytes[g] = b.words * word_bytes_[g];
     }
   }
@@ -96,7 +97,7 @@ ModuleDesign PortedMemory::ported(ModuleDesign m, const std::string& section) co
       banks.push_back(b);
       continue;
     }
-    b.words = (bytes * 8 + b.word_bits - 1) / b.word_bits;
+    b.words = ceil_div(bytes * 8, b.word_bits);
     b.key = section + ".cache.kb";
     SramBank tags = b;
     tags.bank = tag_bank(b.bank);
@@ -144,6 +145,12 @@ void PortedMemory::add_activity(const std::string& memory, const std::vector<Ban
   }
 }
 
+std::int64_t PortedMemory::transfer_line(std::int64_t from) {
+  std::int64_t beat = from - 1;
+  for (std::int64_t i = 0; i < transfer_cycles_; ++i) beat = channel_->book(beat + 1);
+  return beat + 1;
+}
+
 std::int64_t PortedMemory::cached_access(int group, std::int64_t start, std::int64_t word,
                                          bool write) {
   const auto g = static_cast<std::size_t>(group);
@@ -164,16 +171,14 @@ std::int64_t PortedMemory::cached_access(int group, std::int64_t start, std::int
   const int line = config_.cache.line_bytes;
   // The tag check finds the miss; the request goes off chip; the line comes over the channel.
   const std::int64_t first = data + b.latency;
-  std::int64_t beat = first - 1;
-  for (std::int64_t i = 0; i < transfer_cycles_; ++i) beat = channel_->book(beat + 1);
-  const std::int64_t back = beat + 1;
+  const std::int64_t back = transfer_line(first);
   k.backing_bytes += line;
-  k.fill_words += (line + word_bytes_[g] - 1) / word_bytes_[g];
+  k.fill_words += ceil_div(line, word_bytes_[g]);
   if (o.writeback) {
+    // The dirty victim goes out after the fill; the access does not wait for it.
     ++k.writebacks;
     k.backing_bytes += line;
-    std::int64_t w = back - 1;
-    for (std::int64_t i = 0; i < transfer_cycles_; ++i) w = channel_->book(w + 1);
+    transfer_line(back);
   }
   miss_cycles_ = b.latency + transfer_cycles_;
   channel_wait_ = back - (first + transfer_cycles_);

@@ -160,6 +160,9 @@ class PortedMemory : public sc_core::sc_module, public HardwarePart, public Memo
   // A cached access issued at `start`: hit or miss, its line over the backing channel; returns
   // the cycle its data is back and sets miss_cycles_ and channel_wait_.
   std::int64_t cached_access(int group, std::int64_t start, std::int64_t word, bool write);
+  // Books a line's beats on the backing channel, each in its first free cycle from `from`;
+  // returns the cycle after the last.
+  std::int64_t transfer_line(std::int64_t from);
   void build_caches();  // from the layout ported() found, on the first access
   std::string port_signal(std::size_t group) const;  // its VCD name
   std::int64_t book_run(AccessExtension& ext, bool write, std::int64_t arrival);
