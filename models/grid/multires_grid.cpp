@@ -236,15 +236,15 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
   out.clear();
   out.accesses = std::move(listed);
   read_occupied(ring_cells, l, visible, out);
-  out.unlisted_cells = std::max<std::int64_t>(
+  out.unlisted.cells = std::max<std::int64_t>(
       0, total - static_cast<std::int64_t>(kept) - static_cast<std::int64_t>(ring_cells.size()));
   if (misses > 0) {
     // The mean miss's cost, rounded up per cell count (a miss probes at least once).
-    const long double u = static_cast<long double>(out.unlisted_cells);
-    out.unlisted_probes = static_cast<std::int64_t>(std::ceil(u * miss_probes / misses));
-    out.unlisted_hops = static_cast<std::int64_t>(std::ceil(u * miss_hops / misses));
+    const long double u = static_cast<long double>(out.unlisted.cells);
+    out.unlisted.probes = static_cast<std::int64_t>(std::ceil(u * miss_probes / misses));
+    out.unlisted.hops = static_cast<std::int64_t>(std::ceil(u * miss_hops / misses));
   } else {
-    out.unlisted_probes = out.unlisted_cells;
+    out.unlisted.probes = out.unlisted.cells;
   }
 }
 

@@ -25,30 +25,31 @@ struct CellAccess {
   bool found = false;
 };
 
+// Cells the hardware probes that the host did not list one by one: past the enumeration budget
+// a nearest lookup turns to the occupied cells for its candidates, but the hardware still scans
+// every cell of the rings up to the first non-empty one. Counted in closed form, they held no
+// visible node; `probes` and `hops` are their Grid Memory probe sequences and Linked Memory hops
+// (each cell at the mean cost of the misses the host did enumerate before it turned).
+struct UnlistedCells {
+  std::int64_t cells = 0;
+  std::int64_t probes = 0;
+  std::int64_t hops = 0;
+};
+
 struct GridLookup {
   std::vector<std::uint32_t> candidates;  // node IDs from the cells read, in cell order
   std::vector<CellAccess> accesses;       // one per cell looked up
   bool hit = false;                       // nearest: the (clamped) query cell held nodes
-  // Cells the hardware probes that the host did not list one by one: past the enumeration
-  // budget a nearest lookup turns to the occupied cells for its candidates, but the hardware
-  // still scans every cell of the rings up to the first non-empty one. Counted in closed form,
-  // they held no visible node; `unlisted_probes` and `unlisted_hops` are their Grid Memory probe
-  // sequences and Linked Memory hops (each cell at the mean cost of the misses the host did
-  // enumerate before it turned).
-  std::int64_t unlisted_cells = 0;
-  std::int64_t unlisted_probes = 0;
-  std::int64_t unlisted_hops = 0;
+  UnlistedCells unlisted;
   // Every cell probed: those listed in `accesses` and the unlisted ones.
   std::int64_t cells_probed() const {
-    return static_cast<std::int64_t>(accesses.size()) + unlisted_cells;
+    return static_cast<std::int64_t>(accesses.size()) + unlisted.cells;
   }
   void clear() {
     candidates.clear();
     accesses.clear();
     hit = false;
-    unlisted_cells = 0;
-    unlisted_probes = 0;
-    unlisted_hops = 0;
+    unlisted = {};
   }
 };
 

@@ -4,6 +4,7 @@
 
 #include "models/grid/hash_grid.h"
 #include "models/power/datapath_widths.h"
+#include "models/util/integer_math.h"
 
 namespace scalempa {
 
@@ -70,8 +71,8 @@ constexpr std::int64_t kBookedUnlisted = std::int64_t{1} << 18;
 }  // namespace
 
 void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, bool write,
-                                      const GridLookup* unlisted) {
-  const std::int64_t extra_cells = unlisted ? unlisted->unlisted_cells : 0;
+                                      const UnlistedCells& unlisted) {
+  const std::int64_t extra_cells = unlisted.cells;
   const std::int64_t cells = static_cast<std::int64_t>(accesses.size()) + extra_cells;
   actions_.count(cell_address_, cells);
   // One chain per cell: its probes in the Grid Memory, each after the previous entry is back
@@ -98,16 +99,15 @@ void GridSearchEngine::timed_accesses(const std::vector<CellAccess>& accesses, b
     // overflow hops) the Grid and Linked Memory serve as independent accesses, issued as the
     // address unit produces their addresses (after the listed cells').
     const auto& grid = ctx_.arch.memories.multires_hash_grid;
-    for (const auto& [group, count] :
-         {std::pair<int, std::int64_t>{kGridGroup, unlisted->unlisted_probes},
-          {kLinkedGroup, unlisted->unlisted_hops}}) {
+    for (const auto& [group, count] : {std::pair<int, std::int64_t>{kGridGroup, unlisted.probes},
+                                       {kLinkedGroup, unlisted.hops}}) {
       if (count <= 0) continue;
       const std::int64_t booked = std::min(count, kBookedUnlisted);
       std::int64_t group_done =
           memory.reserve(ctx_.clock, group, static_cast<int>(booked), false, false);
       const MemoryLink::Booking b = memory.last_booking();
       const std::int64_t rest = count - booked;
-      group_done += (rest + grid.ports - 1) / grid.ports;
+      group_done += ceil_div(rest, grid.ports);
       if (group_done > done) {
         done = group_done;
         booking = b;
@@ -151,12 +151,9 @@ int GridSearchEngine::nearest(const Config& q, std::int64_t batch, int* candidat
   *candidates = static_cast<int>(index().last_lookup().candidates.size());
   // Copied: another lane's lookup may overwrite the index's record while this one waits.
   const GridLookup& lookup = index().last_lookup();
-  GridLookup unlisted;  // only its counts (GridLookup::unlisted_cells)
-  unlisted.unlisted_cells = lookup.unlisted_cells;
-  unlisted.unlisted_probes = lookup.unlisted_probes;
-  unlisted.unlisted_hops = lookup.unlisted_hops;
+  const UnlistedCells unlisted = lookup.unlisted;
   const std::vector<CellAccess> accesses = lookup.accesses;
-  timed_accesses(accesses, false, &unlisted);
+  timed_accesses(accesses, false, unlisted);
   task().stats.nn_lookup_cycles.add(ctx_.clock.now() - t0);
   return id;
 }

@@ -29,9 +29,9 @@ class GridSearchEngine : public GridEngineIf {
 
  private:
   GridIndex& index() { return memory.contents<GridIndex>(); }
-  // `unlisted`: a nearest lookup's cells the host only counted (GridLookup::unlisted_cells).
+  // `unlisted`: a nearest lookup's cells the host only counted (GridLookup::unlisted).
   void timed_accesses(const std::vector<CellAccess>& accesses, bool write,
-                      const GridLookup* unlisted = nullptr);
+                      const UnlistedCells& unlisted = {});
 
   ActionCounter::Id cell_address_, node_insert_, level_select_;
   int address_entry_ = 0, level_entry_ = 0;  // critical-path entries

@@ -87,9 +87,9 @@ TEST(MultiResGridProbedCells, PastTheBudgetEveryRingCellIsCharged) {
   EXPECT_EQ(sorted(out.candidates), e.candidates);
   // Every cell of rings 1 .. nearest inside the box, and the query cell: the reference's count.
   EXPECT_EQ(out.cells_probed(), e.accesses);
-  EXPECT_GT(out.unlisted_cells, 0);
+  EXPECT_GT(out.unlisted.cells, 0);
   // Each counted miss probes the Grid Memory at least once.
-  EXPECT_GE(out.unlisted_probes, out.unlisted_cells);
+  EXPECT_GE(out.unlisted.probes, out.unlisted.cells);
   // Charged: far more cells than the occupied ones the candidates came from.
   const auto found = std::count_if(out.accesses.begin(), out.accesses.end(),
                                    [](const CellAccess& a) { return a.found; });
@@ -122,7 +122,7 @@ TEST(MultiResGridProbedCells, EveryStopOfTheEnumerationCountsTheSameCells) {
     EXPECT_EQ(sorted(out.candidates), e.candidates);
     EXPECT_EQ(out.cells_probed(), e.accesses);
     if (e.accesses <= (1 << 16) + 1) {
-      EXPECT_EQ(out.unlisted_cells, 0);
+      EXPECT_EQ(out.unlisted.cells, 0);
       continue;
     }
     // The cells before the first non-empty ring, by the reference: within the budget or not.
@@ -149,7 +149,7 @@ TEST(MultiResGridProbedCells, WithinTheBudgetEveryCellIsListed) {
   GridLookup out;
   g.nearest_candidates(q, out);
   const ExpectedNearest e = expected_nearest(ref, q, 1.0);
-  EXPECT_EQ(out.unlisted_cells, 0);
+  EXPECT_EQ(out.unlisted.cells, 0);
   EXPECT_EQ(static_cast<int>(out.accesses.size()), e.accesses);
   EXPECT_EQ(out.cells_probed(), e.accesses);
 }

@@ -1,5 +1,5 @@
 // The Grid Search Engine charges every cell a nearest lookup probes, those the host only counted
-// past its enumeration budget included (GridLookup::unlisted_cells): the address unit yields
+// past its enumeration budget included (GridLookup::unlisted.cells): the address unit yields
 // each one's address and the Grid Memory serves each one's probes, so such a lookup takes at
 // least as long as the address unit over all of them, far longer than its listed cells alone.
 #include <algorithm>
@@ -51,10 +51,10 @@ TEST_F(SimTest, GridEngineChargesTheCellsPastTheEnumerationBudget) {
       const std::int64_t took = h.now() - t;
       // The address unit over every probed cell, listed or counted.
       EXPECT_GE(took, lookup.cells_probed() * address);
-      if (lookup.unlisted_cells == 0) continue;
+      if (lookup.unlisted.cells == 0) continue;
       ++past_budget;
       EXPECT_GT(took, static_cast<std::int64_t>(lookup.accesses.size()) * address +
-                          lookup.unlisted_cells);
+                          lookup.unlisted.cells);
     }
   }));
   EXPECT_GT(past_budget, 0) << "no lookup went past the enumeration budget";

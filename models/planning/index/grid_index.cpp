@@ -33,7 +33,7 @@ void GridIndex::record(const GridLookup& lookup, PlanStats& stats) const {
     stats.linked_hops += a.cost.hops;
   }
   // The counted cells' hops (their probes are in no hash access's depth: they were not listed).
-  stats.linked_hops += lookup.unlisted_hops;
+  stats.linked_hops += lookup.unlisted.hops;
   stats.distance_evals += static_cast<std::int64_t>(lookup.candidates.size());
 }
 
