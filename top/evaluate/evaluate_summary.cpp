@@ -4,7 +4,6 @@
 #include <map>
 #include <optional>
 
-#include "models/geometry/sat.h"
 #include "models/planning/plan_stats.h"
 #include "models/util/atomic_file.h"
 #include "models/util/input_error.h"
@@ -20,15 +19,6 @@ namespace scalempa {
 namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-// The robot's DOF from the report's resolved config: a drone translates (3), an arm has a joint
-// each; 0 without a report.
-int dof_of(const Json& report) {
-  if (!report.is_object() || !report.contains("config")) return 0;
-  const Json& robot = report["config"]["robot"];
-  if (robot.value("kind", "") == "drone") return 3;
-  return robot.contains("joints") ? static_cast<int>(robot["joints"].size()) : 0;
-}
 
 Json base_row(const EvalRow& row) {
   return Json{{"robot", row.robot}, {"setting", row.setting}};
@@ -73,14 +63,7 @@ Json cpu_row(const EvalRow& row, const std::string& planner, const Json& r) {
   const Json sats = stat_at(r, plan_stats().of(&PlanStats::sat_tests));
   o["distance_evals_per_iteration"] = ratio(distances, iterations);
   o["sat_tests_per_iteration"] = ratio(sats, iterations);
-  // Work as bench-planners counts it: a full SAT test's multiplies and D per distance.
-  if (distances.is_number() && sats.is_number()) {
-    const double work =
-        sats.get<double>() * sat_full_op_count().multiplies + distances.get<double>() * dof_of(r);
-    o["work_per_iteration"] = ratio(work, iterations);
-  } else {
-    o["work_per_iteration"] = nullptr;
-  }
+  o["work_per_iteration"] = ratio(work_count(r), iterations);
   return o;
 }
 
@@ -316,24 +299,22 @@ Json summarize_evaluation(const std::string& dir, const std::vector<EvalSetting>
   add_pooled_ratios(e, {scalempa, prior, cpu, ablation, multires});
   // Each design-space point against its robot's reference point (the paper's choice, or the
   // smallest memory), paired per task: this point's energy and latency over the reference's.
-  const std::pair<const char*, const char*> references[] = {
-      {"dse-parallelism", "2"}, {"dse-levels", "3"}, {"dse-memory", "256"}};
-  for (const auto& [name, reference] : references) {
-    std::string section = std::string(name);
-    section[3] = '_';
-    const auto& reports = dse[name];
-    for (Json& o : e[section]) {
+  struct Reference {
+    const char *part, *section, *field, *value;
+  };
+  constexpr Reference references[] = {{"dse-parallelism", "dse_parallelism", "parallelism", "2"},
+                                      {"dse-levels", "dse_levels", "levels", "3"},
+                                      {"dse-memory", "dse_memory", "entries", "256"}};
+  for (const Reference& ref : references) {
+    const auto& reports = dse[ref.part];
+    for (Json& o : e[ref.section]) {
       const std::string robot = o["robot"].get<std::string>();
-      const std::string value = o[name == std::string("dse-parallelism") ? "parallelism"
-                                  : name == std::string("dse-levels")    ? "levels"
-                                                                         : "entries"]
-                                    .dump();
-      const auto self = reports.find({robot, value});
-      const auto ref = reports.find({robot, reference});
-      const auto c = self != reports.end() && ref != reports.end()
-                         ? paired(ref->second, self->second)
+      const auto self = reports.find({robot, o[ref.field].dump()});
+      const auto base = reports.find({robot, ref.value});
+      const auto c = self != reports.end() && base != reports.end()
+                         ? paired(base->second, self->second)
                          : std::nullopt;
-      o["reference"] = std::stoi(reference);
+      o["reference"] = std::stoi(ref.value);
       o["energy_ratio_to_reference"] = geomean(c, "energy_uj");
       o["energy_ratio_to_reference_ci95"] = ci95(c, "energy_uj");
       o["latency_ratio_to_reference"] = geomean(c, "latency_ms");

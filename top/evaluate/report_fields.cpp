@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "models/geometry/sat.h"
 #include "models/util/input_error.h"
 
 namespace scalempa {
@@ -30,6 +31,25 @@ Json stat_at(const Json& r, const StatDecl<PlanStats>& d, const char* field) {
     p = &(*p)[k];
   }
   return p->is_number() || p->is_boolean() ? *p : Json(nullptr);
+}
+
+double number_or(const Json& j, double otherwise) {
+  return j.is_number() ? j.get<double>() : otherwise;
+}
+
+int dof_of(const Json& report) {
+  if (!report.is_object() || !report.contains("config")) return 0;
+  const Json& robot = report["config"]["robot"];
+  if (robot.value("kind", "") == "drone") return 3;
+  return robot.contains("joints") ? static_cast<int>(robot["joints"].size()) : 0;
+}
+
+Json work_count(const Json& report) {
+  const Json distances = stat_at(report, plan_stats().of(&PlanStats::distance_evals));
+  const Json sats = stat_at(report, plan_stats().of(&PlanStats::sat_tests));
+  if (!distances.is_number() || !sats.is_number()) return nullptr;
+  return sats.get<double>() * sat_full_op_count().multiplies +
+         distances.get<double>() * dof_of(report);
 }
 
 Json task_mean(const Json& report, const char* field) {

@@ -23,6 +23,17 @@ nlohmann::ordered_json stat_at(const nlohmann::ordered_json& r, const StatDecl<P
                                const char* field = nullptr);
 const StatTable<PlanStats>& plan_stats();
 
+// j as a number, or `otherwise` when it is not one (null: not run).
+double number_or(const nlohmann::ordered_json& j, double otherwise);
+
+// The robot's DOF from the report's resolved config: a drone translates (3), an arm has a joint
+// each; 0 without a report.
+int dof_of(const nlohmann::ordered_json& report);
+
+// The report's work as bench-planners counts it: a full SAT test's multiplies per SAT test and
+// D per distance evaluation, over all its tasks; null without the counts.
+nlohmann::ordered_json work_count(const nlohmann::ordered_json& report);
+
 // The mean of tasks[i][field] over the tasks that have it as a number, or null.
 nlohmann::ordered_json task_mean(const nlohmann::ordered_json& report, const char* field);
 

@@ -117,10 +117,6 @@ Json task_max(const Json& report, const char* field) {
   return best;
 }
 
-double as_number(const Json& j) {
-  return j.is_number() ? j.get<double>() : std::nan("");
-}
-
 // A point's numbers. The empty-cell fraction is that of the level each batch selected (a single
 // level with multi-resolution off): 1 - the grid hit rate.
 Json point_row(const EvalRow& row, const Json& r) {
@@ -302,8 +298,8 @@ void worst_claim(const Json& s, std::vector<Claim>& out) {
           "", "multires-conditions: multires_conditions.ratio_on_off, .cell_ratio_on_off (baxter)"};
   const double paper = kPaperWorstOffMs / kPaperWorstOnMs;
   auto reduction = [](const Json& o) {
-    return as_number(o.value("worst_task_ms_off", Json())) /
-           as_number(o.value("worst_task_ms_on", Json()));
+    return number_or(o.value("worst_task_ms_off", Json()), NAN) /
+           number_or(o.value("worst_task_ms_on", Json()), NAN);
   };
   const Json* o = row_of(s["ratio_on_off"], kSevenDof);
   if (!o) {
@@ -312,8 +308,8 @@ void worst_claim(const Json& s, std::vector<Claim>& out) {
     return;
   }
   const double x = reduction(*o);
-  c.ours = text(as_number(o->value("worst_task_ms_off", Json()))) + " -> " +
-           text(as_number(o->value("worst_task_ms_on", Json()))) + " ms (" + text(x) +
+  c.ours = text(number_or(o->value("worst_task_ms_off", Json()), NAN)) + " -> " +
+           text(number_or(o->value("worst_task_ms_on", Json()), NAN)) + " ms (" + text(x) +
            "x), baxter 15";
   if (x >= paper / kWorstFactor) {
     c.verdict = reproduced("within a factor " + text(kWorstFactor) + " of 93x");
@@ -325,8 +321,9 @@ void worst_claim(const Json& s, std::vector<Claim>& out) {
       if (y >= paper / kWorstFactor)
         cond += (cond.empty() ? "" : "; ") + std::string("the finest cell is ") +
                 r["cell_factor"].get<std::string>() + " the config's (" +
-                text(as_number(r.value("worst_task_ms_off", Json()))) + " -> " +
-                text(as_number(r.value("worst_task_ms_on", Json()))) + " ms, " + text(y) + "x)";
+                text(number_or(r.value("worst_task_ms_off", Json()), NAN)) + " -> " +
+                text(number_or(r.value("worst_task_ms_on", Json()), NAN)) + " ms, " + text(y) +
+                "x)";
     }
     c.verdict = !cond.empty()
                     ? holds_when(cond)
@@ -346,7 +343,7 @@ std::string cell_condition(const Json& rows, const std::string& robot, bool sing
   for (const Json& r : rows) {
     if (r.value("robot", "") != robot) continue;
     if (single && r.value("multi_resolution", Json()) != false) continue;
-    if (!ok(as_number(r.value(field, Json())))) continue;
+    if (!ok(number_or(r.value(field, Json()), NAN))) continue;
     cond += (cond.empty() ? "" : "; ") + std::string("the finest cell is ") +
             r["cell_factor"].get<std::string>() + " the config's (" +
             cell(r.value("finest_cell", Json())) + "): " + field + " " +
@@ -364,7 +361,7 @@ void empty_cell_claim(const Json& s, std::vector<Claim>& out) {
     out.push_back(c);
     return;
   }
-  const double rate = as_number(o->value("empty_cell_rate", Json()));
+  const double rate = number_or(o->value("empty_cell_rate", Json()), NAN);
   c.ours = text(100 * rate) + "% of " + cell(o->value("nn_queries", Json())) +
            " queries, baxter 15, single resolution";
   auto ok = [](double x) { return std::abs(x - kPaperEmptyRate) <= kRateTolerance; };
@@ -387,8 +384,8 @@ double cell_for_kb(const Json& s, const std::string& robot, double kb) {
   for (const char* rows : {"on_off", "cell"}) {
     for (const Json& r : s[rows]) {
       if (r.value("robot", "") != robot || r.value("multi_resolution", Json()) != true) continue;
-      const double c = as_number(r.value("finest_cell", Json()));
-      const double k = as_number(r.value("memory_kb_dense", Json()));
+      const double c = number_or(r.value("finest_cell", Json()), NAN);
+      const double k = number_or(r.value("memory_kb_dense", Json()), NAN);
       if (c > 0 && k > 0) points.emplace_back(c, k);
     }
   }
@@ -412,7 +409,7 @@ void dense_claim(const Json& s, std::vector<Claim>& out) {
     out.push_back(c);
     return;
   }
-  const double kb = as_number(o->value("memory_kb_dense", Json()));
+  const double kb = number_or(o->value("memory_kb_dense", Json()), NAN);
   c.ours = text(kb) + " KB at the default finest cell " + cell(o->value("finest_cell", Json())) +
            " (node and obstacle grids, every level, stored densely)";
   auto ok = [](double x) { return std::abs(x / kPaperDenseKb - 1) <= kKbTolerance; };

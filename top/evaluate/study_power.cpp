@@ -35,10 +35,6 @@ constexpr KeyActivity kActivities[] = {
     {"obstacle_obb_memory", "", "SRAM accesses"},
 };
 
-double number(const Json& j, double otherwise = 0) {
-  return j.is_number() ? j.get<double>() : otherwise;
-}
-
 const Json* module_of(const Json& list, const std::string& name) {
   if (!list.is_array()) return nullptr;
   for (const Json& m : list)
@@ -80,29 +76,30 @@ ModuleMeans module_means(const std::string& name, const std::vector<const Json*>
   for (const KeyActivity& k : kActivities)
     if (name == k.module) action = k.action;
   for (const Json* r : reports) {
-    const double cycles = number(at(*r, {"summary", "cycles"}));
+    const double cycles = number_or(at(*r, {"summary", "cycles"}), 0);
     const Json* p = module_of((*r)["power"]["modules"], name);
     const Json* a = module_of((*r)["area"]["modules"], name);
     if (!p || !a || cycles <= 0) continue;
-    m.power_mw += number((*p)["mw"]);
-    m.dynamic_mw += number((*p)["dynamic_mw"]);
-    m.static_mw += number((*p)["clock_mw"]) + number((*p)["leakage_mw"]);
+    m.power_mw += number_or((*p)["mw"], 0);
+    m.dynamic_mw += number_or((*p)["dynamic_mw"], 0);
+    m.static_mw += number_or((*p)["clock_mw"], 0) + number_or((*p)["leakage_mw"], 0);
     const Json& ops = (*p)["operations"];
-    const double count = *action ? number(at((*r)["power"], {"actions", name.c_str(), action}))
-                                 : number(ops.value("sram_reads", Json())) +
-                                       number(ops.value("sram_writes", Json()));
+    const double count = *action
+                             ? number_or(at((*r)["power"], {"actions", name.c_str(), action}), 0)
+                             : number_or(ops.value("sram_reads", Json()), 0) +
+                                   number_or(ops.value("sram_writes", Json()), 0);
     m.activity_per_cycle += count / cycles;
-    const double multipliers = number((*a)["multipliers"]);
+    const double multipliers = number_or((*a)["multipliers"], 0);
     if (multipliers > 0)
-      m.multiplier_busy += number(ops.value("multiplies", Json())) / (cycles * multipliers);
-    m.area_mm2 += number((*a)["mm2"]);
-    m.logic_mm2 += number((*a)["compute_mm2"]);
-    m.sram_mm2 += number((*a)["buffers_mm2"]);
-    m.sram_kb += number((*a)["sram_kb"]);
+      m.multiplier_busy += number_or(ops.value("multiplies", Json()), 0) / (cycles * multipliers);
+    m.area_mm2 += number_or((*a)["mm2"], 0);
+    m.logic_mm2 += number_or((*a)["compute_mm2"], 0);
+    m.sram_mm2 += number_or((*a)["buffers_mm2"], 0);
+    m.sram_kb += number_or((*a)["sram_kb"], 0);
     m.multipliers += multipliers;
     for (const Json& part : (*a)["parts"]) {
       const std::string primitive = part.value("primitive", "");
-      const double c = number(part["count"]);
+      const double c = number_or(part["count"], 0);
       if (primitive == "register_bit" || primitive == "fifo_bit") m.sequential_bits += c;
       if (primitive == "lfsr16") m.sequential_bits += 16 * c;
     }
@@ -206,19 +203,21 @@ void power_summarize(const std::string& dir, const std::vector<EvalPart>& parts,
 
 // "0.908 mm2 (+3.1%)".
 std::string against_paper(const Json& ours, double paper, const char* unit) {
-  return num(number(ours), 4) + " " + unit + " (" + signed_pct(number(ours) / paper - 1) + ")";
+  return num(number_or(ours, 0), 4) + " " + unit + " (" +
+         signed_pct(number_or(ours, 0) / paper - 1) + ")";
 }
 
 std::string share_list(const Json& modules, const char* field) {
   std::string out;
   for (const Json& m : modules)
-    out += (out.empty() ? "" : ", ") + m["module"].get<std::string>() + " " + pct(number(m[field]));
+    out += (out.empty() ? "" : ", ") + m["module"].get<std::string>() + " " +
+           pct(number_or(m[field], 0));
   return out;
 }
 
 void power_claims(const Json& e, std::vector<Claim>& out) {
   const Json s = e.contains("power") ? e["power"] : Json();
-  const bool ran = s.is_object() && number(s["robots_run"]) > 0;
+  const bool ran = s.is_object() && number_or(s["robots_run"], 0) > 0;
   const std::string evidence =
       "part power (configs/arch/scalempa-paper.yaml on each robot's middle setting); "
       "evaluate.json power";
@@ -240,7 +239,7 @@ void power_claims(const Json& e, std::vector<Claim>& out) {
     for (const Json& r : s["robots"])
       if (r["power_mw"].is_number())
         robots += (robots.empty() ? "" : ", ") + r["robot"].get<std::string>() + " " +
-                  num(number(r["power_mw"]), 3);
+                  num(number_or(r["power_mw"], 0), 3);
     totals.ours = against_paper(s["area_mm2"], kPaperAreaMm2, "mm²") + ", " +
                   against_paper(s["power_mw"], kPaperPowerMw, "mW") + " (mean of " + robots +
                   "), " + against_paper(s["sram_kb"], kPaperSramKb, "KB");
@@ -248,7 +247,7 @@ void power_claims(const Json& e, std::vector<Claim>& out) {
     for (const auto& [key, paper, unit] : {std::tuple{"area_mm2", kPaperAreaMm2, "area"},
                                            {"power_mw", kPaperPowerMw, "power"},
                                            {"sram_kb", kPaperSramKb, "SRAM"}}) {
-      const double d = number(s[key]) / paper - 1;
+      const double d = number_or(s[key], 0) / paper - 1;
       if (std::abs(d) > kTotalTolerance)
         off += (off.empty() ? "" : ", ") + std::string(unit) + " " + signed_pct(d);
     }
@@ -329,12 +328,12 @@ Json summarize_power_point(const std::vector<EvalRow>& rows, const std::vector<J
   if (ran.empty()) return s;
   const double n = static_cast<double>(ran.size());
   double power = 0;
-  for (const Json* r : ran) power += number(at(*r, {"power", "total_mw"}));
+  for (const Json* r : ran) power += number_or(at(*r, {"power", "total_mw"}), 0);
   power /= n;
   // The chip is the same on every robot (built for architecture.max_dof): its area is the first
   // report's.
   const Json& area = (*ran.front())["area"];
-  const double area_mm2 = number(area["total_mm2"]);
+  const double area_mm2 = number_or(area["total_mm2"], 0);
   s["area_mm2"] = area_mm2;
   s["power_mw"] = power;
   s["sram_kb"] = area["sram_kb"];
@@ -344,10 +343,10 @@ Json summarize_power_point(const std::vector<EvalRow>& rows, const std::vector<J
   s["compute_share"] = area["compute_share"];
   s["area_vs_paper"] = area_mm2 / kPaperAreaMm2 - 1;
   s["power_vs_paper"] = power / kPaperPowerMw - 1;
-  s["sram_vs_paper"] = number(area["sram_kb"]) / kPaperSramKb - 1;
+  s["sram_vs_paper"] = number_or(area["sram_kb"], 0) / kPaperSramKb - 1;
   s["within_10pct"] = std::abs(area_mm2 / kPaperAreaMm2 - 1) <= kTotalTolerance &&
                       std::abs(power / kPaperPowerMw - 1) <= kTotalTolerance &&
-                      std::abs(number(area["sram_kb"]) / kPaperSramKb - 1) <= kTotalTolerance;
+                      std::abs(number_or(area["sram_kb"], 0) / kPaperSramKb - 1) <= kTotalTolerance;
   s["modules"] = Json::array();
   for (const PaperModuleShare& p : paper_module_shares()) {
     const ModuleMeans m = module_means(p.module, ran);

@@ -5,7 +5,6 @@
 #include <map>
 #include <sstream>
 
-#include "models/geometry/sat.h"
 #include "top/evaluate/evaluate_summary.h"
 #include "top/evaluate/markdown_table.h"
 #include "top/evaluate/report_fields.h"
@@ -149,10 +148,6 @@ std::vector<EvalPart> scaling_parts(const std::vector<EvalSetting>& settings,
   return out;
 }
 
-double number(const Json& j, double fallback = NAN) {
-  return j.is_number() ? j.get<double>() : fallback;
-}
-
 Json number_or_null(double x) {
   return std::isfinite(x) ? Json(x) : Json(nullptr);
 }
@@ -162,7 +157,8 @@ Json number_or_null(double x) {
 bool budget_complete(const Json& r, int budget) {
   if (!r.is_object() || !r.contains("tasks") || r["tasks"].empty()) return false;
   for (const Json& t : r["tasks"])
-    if (t.value("termination", "") != "budget" || number(t["iterations"]) != budget) return false;
+    if (t.value("termination", "") != "budget" || number_or(t["iterations"], NAN) != budget)
+      return false;
   return true;
 }
 
@@ -190,8 +186,8 @@ Json stack_per_iteration(const Json& a, const Json& b, double iterations) {
   std::vector<std::pair<double, const Json*>> entries;
   for (const auto& [key, s] : stack_of(b)) {
     const auto it = sa.find(key);
-    const double before = it == sa.end() ? 0 : number((*it->second)["cycles"], 0);
-    entries.push_back({(number((*s)["cycles"], 0) - before) / iterations, s});
+    const double before = it == sa.end() ? 0 : number_or((*it->second)["cycles"], 0);
+    entries.push_back({(number_or((*s)["cycles"], 0) - before) / iterations, s});
   }
   // Largest first; equal costs by name, so the order is the same on every host.
   std::stable_sort(entries.begin(), entries.end(), [](const auto& x, const auto& y) {
@@ -207,22 +203,12 @@ Json stack_per_iteration(const Json& a, const Json& b, double iterations) {
 }
 
 double stat_total(const Json& r, const char* name) {
-  return r.contains("stats") ? number(r["stats"].value(name, Json()), NAN) : NAN;
+  return r.contains("stats") ? number_or(r["stats"].value(name, Json()), NAN) : NAN;
 }
 
-// The robot's DOF from the report's resolved config (a drone translates: 3).
-int dof_of(const Json& r) {
-  if (!r.is_object() || !r.contains("config")) return 0;
-  const Json& robot = r["config"]["robot"];
-  if (robot.value("kind", "") == "drone") return 3;
-  return robot.contains("joints") ? static_cast<int>(robot["joints"].size()) : 0;
-}
-
-// Work as bench-planners counts it (a full SAT test's multiplies, D per distance), over the
-// report's tasks; NaN without the counts.
+// Work as bench-planners counts it (report_fields.h), over the report's tasks; NaN without it.
 double work_total(const Json& r) {
-  return stat_total(r, "sat_tests") * sat_full_op_count().multiplies +
-         stat_total(r, "distance_evals") * dof_of(r);
+  return number_or(work_count(r), NAN);
 }
 
 const char* unit_of(const ScalingDesign& d) {
@@ -301,12 +287,12 @@ void summarize_scaling(const std::string& dir, const std::vector<EvalPart>& part
       const double iterations = stat_total(r, "iterations");
       if (d.cpu()) {
         o["cost_per_iteration"] =
-            number_or_null(1e3 * number(at(r, {"summary", "wall_us_per_iteration"})));
+            number_or_null(1e3 * number_or(at(r, {"summary", "wall_us_per_iteration"}), NAN));
         o["energy_nj_per_iteration"] = nullptr;
       } else {
         o["cost_per_iteration"] = at(r, {"summary", "cycles_per_iteration"});
         o["energy_nj_per_iteration"] =
-            number_or_null(1e3 * number(at(r, {"summary", "energy_uj_per_iteration"})));
+            number_or_null(1e3 * number_or(at(r, {"summary", "energy_uj_per_iteration"}), NAN));
       }
       o["distance_evals_per_iteration"] =
           number_or_null(stat_total(r, "distance_evals") / iterations);
@@ -530,15 +516,18 @@ Json scaling_tree_rows(const ScalingDesign& d, const std::vector<Json>& reports)
         if (it == ta.end()) continue;
         const Json& t0 = *it->second;
         const Json& t1 = *tb;
-        const double di = number(t1["iterations"]) - number(t0["iterations"]);
-        const double n = (number(t0["nodes"]) + number(t1["nodes"])) / 2;
-        const double c = d.cpu() ? 1e6 * (number(t1["wall_ms"]) - number(t0["wall_ms"])) / di
-                                 : (number(t1["cycles"]) - number(t0["cycles"])) / di;
+        const double di = number_or(t1["iterations"], NAN) - number_or(t0["iterations"], NAN);
+        const double n = (number_or(t0["nodes"], NAN) + number_or(t1["nodes"], NAN)) / 2;
+        const double c =
+            d.cpu() ? 1e6 * (number_or(t1["wall_ms"], NAN) - number_or(t0["wall_ms"], NAN)) / di
+                    : (number_or(t1["cycles"], NAN) - number_or(t0["cycles"], NAN)) / di;
         const double en =
-            d.cpu() ? NAN : 1e3 * (number(t1["energy_uj"]) - number(t0["energy_uj"])) / di;
+            d.cpu()
+                ? NAN
+                : 1e3 * (number_or(t1["energy_uj"], NAN) - number_or(t0["energy_uj"], NAN)) / di;
         fit.push_back({n, number_or_null(c), number_or_null(en)});
-        nodes_a += number(t0["nodes"]);
-        nodes_b += number(t1["nodes"]);
+        nodes_a += number_or(t0["nodes"], NAN);
+        nodes_b += number_or(t1["nodes"], NAN);
         nodes += n;
         cost += c;
         energy += en;
@@ -559,8 +548,8 @@ Json scaling_tree_rows(const ScalingDesign& d, const std::vector<Json>& reports)
     o["nodes_per_iteration"] = tasks ? number_or_null((nodes_b - nodes_a) / di) : Json(nullptr);
     if (!d.cpu() && tasks) {
       o["critical_path_cycles_per_iteration"] =
-          number_or_null((number(at(b, {"critical_path", "cycles"})) -
-                          number(at(a, {"critical_path", "cycles"}))) /
+          number_or_null((number_or(at(b, {"critical_path", "cycles"}), NAN) -
+                          number_or(at(a, {"critical_path", "cycles"}), NAN)) /
                          di);
       o["critical_path_stack"] = stack_per_iteration(a, b, di);
     } else {
@@ -577,12 +566,12 @@ Json scaling_slope(const ScalingDesign& d, const Json& rows, int common_budget) 
   std::vector<double> n, c, en, nc, cc, wn, w, dist;
   for (const Json& r : rows) {
     if (r["design"] != d.name || r["complete"] != true) continue;
-    wn.push_back(number(r["nodes_mean"]));
-    w.push_back(number(r["work_per_iteration"]));
-    dist.push_back(number(r["distance_evals_per_iteration"]));
+    wn.push_back(number_or(r["nodes_mean"], NAN));
+    w.push_back(number_or(r["work_per_iteration"], NAN));
+    dist.push_back(number_or(r["distance_evals_per_iteration"], NAN));
     const bool common = r["budget_to"].get<int>() <= common_budget;
     for (const Json& p : r["fit_points"]) {
-      const double x = number(p[0]), y = number(p[1]), z = number(p[2]);
+      const double x = number_or(p[0], NAN), y = number_or(p[1], NAN), z = number_or(p[2], NAN);
       n.push_back(x);
       c.push_back(y);
       en.push_back(z);
