@@ -32,6 +32,13 @@ struct NodeGridConfig {
   // level reads at most 2 cells per dimension and, of their nodes, only the box's neighbourhood;
   // a coarse level would hand every node of its large cells to the distance units.
   std::string range_level = "finest";
+  // The nearest-node search: "ring", the paper's (the hit cell, or the first non-empty ring of
+  // Manhattan distance, and the nearest of their nodes: approximate), or "ball", the classic
+  // grid stopping rule after it: every further cell whose box is nearer to the query than the
+  // best node found so far, nearest cell first, until none is or `nn_ball_cells` cells were read
+  // (exact when the bound does not stop it).
+  std::string nn_search = "ring";
+  int nn_ball_cells = 64;
   // The Multi-resolution Hash-grid Memory's sizes. Not keys here: they are the memory's, set in
   // architecture.memories.multires_hash_grid and copied in when a run config is loaded, so the
   // software planner and the model size the same memory from one key each.

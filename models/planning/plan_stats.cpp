@@ -133,6 +133,11 @@ const StatTable<PlanStats>& PlanStats::table() {
         "--nn-check: (d_found - d_exact) / d_exact per query (JSON: the mean)")
           .as(StatForm::kMean)
           .when(nn_check_ran),
+      D("nn_mismatch_increase", "ratio", StatMerge::kDistribution, &S::nn_mismatch_increase,
+        "--nn-check: (d_found - d_exact) / d_exact over the queries that missed the exact "
+        "nearest (JSON: the mean)")
+          .as(StatForm::kMean)
+          .when(nn_check_ran),
   });
   return t;
 }
@@ -142,7 +147,7 @@ const std::vector<std::string>& PlanStats::text_lines() {
       "  work: {sat_tests} SAT tests, {distance_evals} distance evaluations; grid hit rate "
       "{grid_hit_rate}, rewire rate {rewire_rate}",
       "  nearest neighbour: exact match {nn_exact_match_rate}, mean distance increase "
-      "{nn_distance_increase}",
+      "{nn_distance_increase} ({nn_mismatch_increase} over the misses)",
   };
   return lines;
 }

@@ -73,6 +73,9 @@ struct PlanStats {
   std::int64_t nn_checked = 0;
   std::int64_t nn_exact = 0;
   RealDistribution nn_distance_increase;  // (d_found - d_exact) / d_exact, per query
+  // The same over the queries that missed the exact nearest only (the paper's Table II figure:
+  // "the remaining mismatches increase the distance by 1.2% on average").
+  RealDistribution nn_mismatch_increase;
 
   std::vector<BatchWork> per_batch;  // filled only when requested
 

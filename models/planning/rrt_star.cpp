@@ -65,8 +65,12 @@ PlanResult RrtStarPlanner::plan(const Task& task, const PlanOptions& options) {
             (tree.q(BruteForceIndex(tree).nearest(c.x_rand, unseen)) - c.x_rand).norm();
         const double found = (tree.q(nearest) - c.x_rand).norm();
         ++st.nn_checked;
-        if (found <= exact + 1e-12) ++st.nn_exact;
-        st.nn_distance_increase.add(exact > 0 ? (found - exact) / exact : 0.0);
+        const double increase = exact > 0 ? (found - exact) / exact : 0.0;
+        if (found <= exact + 1e-12)
+          ++st.nn_exact;
+        else
+          st.nn_mismatch_increase.add(increase);
+        st.nn_distance_increase.add(increase);
       }
       k.steer(c, nearest);
     }
