@@ -61,6 +61,10 @@ struct NodeGridConfig {
              "finest-level load factor that triggers a fold");
     v.text("range_level", range_level, {"finest", "selected"},
            "level of neighbourhood queries (finest active, or the nearest query's)");
+    v.text("nn_search", nn_search, {"ring", "ball"},
+           "nearest search: first non-empty ring, or also the cells nearer than the best found");
+    v.integer("nn_ball_cells", nn_ball_cells, between(1, 1 << 20),
+              "most cells the ball search reads after the first ring");
     v.check(finest_cell == 0 || finest_cell >= 1e-6, "finest_cell",
             "a cell side must be 0 (10 x stride) or at least 1e-6");
   }

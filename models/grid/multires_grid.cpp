@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <queue>
 
 namespace scalempa {
 
@@ -13,7 +14,8 @@ MultiResGrid::MultiResGrid(const Config& lower, const Config& upper, const NodeG
       upper_(upper),
       config_(config),
       hashing_(hashing),
-      range_finest_(config.range_level == "finest") {
+      range_finest_(config.range_level == "finest"),
+      ball_(config.nn_search == "ball") {
   const int n = multi_resolution ? config.levels : 1;
   const int dims = static_cast<int>(lower.size());
   linked_ = std::make_unique<LinkedMemory>(config.linked_chunks, config.chunk_capacity);
@@ -87,6 +89,10 @@ bool MultiResGrid::insert(std::uint32_t id, const Config& q, std::vector<CellAcc
     if (accesses) accesses->push_back(a);
     if (s != InsertStatus::kOk) return false;
   }
+  if (ball_) {
+    if (positions_.size() <= id) positions_.resize(id + 1);
+    positions_[id] = q;
+  }
   if (nodes_ == 0) {
     box_min_ = q;
     box_max_ = q;
@@ -147,6 +153,13 @@ void MultiResGrid::read_occupied(const std::vector<CellKey>& cells, int level,
 void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
                                       GridLookup& out) const {
   out.clear();
+  const int ring = first_ring(q, view, out);
+  if (!ball_ || out.candidates.empty()) return;
+  const Config clamped = q.cwiseMax(view.box_min).cwiseMin(view.box_max);
+  ball_search(q, view, cell_at(clamped, view.level), ring, out);
+}
+
+int MultiResGrid::first_ring(const Config& q, const GridView& view, GridLookup& out) const {
   const int l = view.level;
   const std::uint32_t visible = view.visible;
   const Config clamped = q.cwiseMax(view.box_min).cwiseMin(view.box_max);
@@ -154,7 +167,7 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
   const CellKey lo = cell_at(view.box_min, l), hi = cell_at(view.box_max, l);
   read_cell(center, l, visible, out);
   out.hit = !out.candidates.empty();
-  if (out.hit) return;
+  if (out.hit) return 0;
   int max_ring = 0;
   for (int i = 0; i < center.dims; ++i) max_ring += std::max(center[i] - lo[i], hi[i] - center[i]);
   // Cells at exactly Manhattan distance k from `center`, inside [lo, hi], in lexicographic order
@@ -189,7 +202,7 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
     enumerated_ring = k;
     ring(0, k);
   }
-  if (!over) return;
+  if (!over) return enumerated_ring;
   // The first ring with nodes, from the occupied cells: those nearest to `center` in Manhattan
   // distance, in the ring's order (lexicographic in their offsets, as cell coordinates).
   std::vector<CellKey> cells;
@@ -245,6 +258,93 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
     out.unlisted.hops = static_cast<std::int64_t>(std::ceil(u * miss_hops / misses));
   } else {
     out.unlisted.probes = out.unlisted.cells;
+  }
+  return nearest;
+}
+
+void MultiResGrid::ball_search(const Config& q, const GridView& view, const CellKey& center,
+                               int ring, GridLookup& out) const {
+  const int l = view.level;
+  const double side = levels_[static_cast<std::size_t>(l)].cell;
+  const CellKey lo = cell_at(view.box_min, l), hi = cell_at(view.box_max, l);
+  const int dims = center.dims;
+  BallPhase& ball = out.ball;
+  ball.ran = true;
+  ball.first_access = out.accesses.size();
+  ball.first_candidate = out.candidates.size();
+  double best = std::numeric_limits<double>::infinity();  // squared distances throughout
+  const auto compare = [&](std::size_t from) {
+    for (std::size_t i = from; i < out.candidates.size(); ++i)
+      best = std::min(best, (positions_[out.candidates[i]] - q).squaredNorm());
+  };
+  compare(0);
+  // The squared distance from q to the box of `cell`: per dimension, the gap to the cell's slab.
+  const auto bound = [&](const CellKey& cell) {
+    double b = 0;
+    for (int i = 0; i < dims; ++i) {
+      const double a = lower_[i] + cell[i] * side;
+      const double g = std::max({0.0, a - q[i], q[i] - (a + side)});
+      b += g * g;
+    }
+    ++ball.bounds;
+    return b;
+  };
+  // An offset from `center` is reached from one parent only: the offset with its last non-zero
+  // dimension one step nearer to 0. So its children step that dimension further out (same sign)
+  // or start a later dimension at +-1; a child's box is never nearer than its parent's, and a
+  // cell outside the explored box has every descendant outside it too.
+  struct Entry {
+    double bound;
+    CellKey cell;
+    int last;  // its last non-zero dimension (-1: the centre)
+    int sign;
+  };
+  const auto later = [](const Entry& a, const Entry& b) {
+    if (a.bound != b.bound) return a.bound > b.bound;
+    return std::lexicographical_compare(b.cell.c.begin(), b.cell.c.begin() + b.cell.dims,
+                                        a.cell.c.begin(), a.cell.c.begin() + a.cell.dims);
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
+  const auto push = [&](const CellKey& cell, int last, int sign) {
+    if (cell[last] < lo[last] || cell[last] > hi[last]) return;
+    const double b = bound(cell);
+    if (b < best) open.push({b, cell, last, sign});
+    ball.open_peak = std::max(ball.open_peak, static_cast<std::int64_t>(open.size()));
+  };
+  open.push({bound(center), center, -1, 0});
+  int read = 0;
+  std::int64_t popped = 0;
+  while (!open.empty()) {
+    const Entry e = open.top();
+    open.pop();
+    if (e.bound >= best) break;  // no unread cell can hold a nearer node
+    if (++popped > kEnumerationBudget) {
+      ball.capped = true;  // a host bound, far beyond any cap a design would set
+      break;
+    }
+    if (manhattan(e.cell, center) > ring) {
+      if (read == config_.nn_ball_cells) {
+        ball.capped = true;
+        break;
+      }
+      const std::size_t first = out.candidates.size();
+      read_cell(e.cell, l, view.visible, out);
+      ++read;
+      compare(first);
+    }
+    CellKey child = e.cell;
+    if (e.last >= 0) {
+      child[e.last] += e.sign;
+      push(child, e.last, e.sign);
+      child[e.last] = e.cell[e.last];
+    }
+    for (int j = e.last + 1; j < dims; ++j) {
+      for (int sign : {-1, 1}) {
+        child[j] = center[j] + sign;
+        push(child, j, sign);
+      }
+      child[j] = e.cell[j];
+    }
   }
 }
 

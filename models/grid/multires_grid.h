@@ -5,7 +5,8 @@
 // hold at least `density_threshold` nodes on average (neighbourhood queries use the finest level
 // unless `range_level` says otherwise). Queries are clamped into the AABB; a query whose cell is
 // empty scans rings of growing Manhattan distance (in cells, within the AABB) until it finds
-// non-empty cells. With folding, when the finest level's Grid Memory fills beyond `fold_load`
+// non-empty cells; with node_grid.nn_search "ball" it then reads, nearest first, every further
+// cell whose box is nearer to the query than the best node found (see ball_search). With folding, when the finest level's Grid Memory fills beyond `fold_load`
 // and the coarsest level is not in use, the coarsest level is released and its entries are given
 // to the finest level (which is re-hashed into the larger table).
 //
@@ -36,11 +37,24 @@ struct UnlistedCells {
   std::int64_t hops = 0;
 };
 
+// A nearest lookup's ball phase (node_grid.nn_search "ball"): the cells it read after the first
+// ring come last in GridLookup's accesses and candidates, from these indices on; it can only
+// begin once the first ring's nodes are compared (its radius is their best distance).
+struct BallPhase {
+  std::size_t first_access = 0;
+  std::size_t first_candidate = 0;
+  std::int64_t bounds = 0;  // cell-to-query distance bounds computed (cells considered)
+  std::int64_t open_peak = 0;  // the most cells waiting in the walk's queue at once
+  bool capped = false;         // nn_ball_cells stopped it before the bound did
+  bool ran = false;
+};
+
 struct GridLookup {
   std::vector<std::uint32_t> candidates;  // node IDs from the cells read, in cell order
   std::vector<CellAccess> accesses;       // one per cell looked up
   bool hit = false;                       // nearest: the (clamped) query cell held nodes
   UnlistedCells unlisted;
+  BallPhase ball;
   // Every cell probed: those listed in `accesses` and the unlisted ones.
   std::int64_t cells_probed() const {
     return static_cast<std::int64_t>(accesses.size()) + unlisted.cells;
@@ -50,6 +64,7 @@ struct GridLookup {
     accesses.clear();
     hit = false;
     unlisted = {};
+    ball = {};
   }
 };
 
@@ -84,6 +99,7 @@ class MultiResGrid {
   int active_levels() const { return active_; }
   double cell_size(int level) const { return levels_[static_cast<std::size_t>(level)].cell; }
   int nodes() const { return nodes_; }
+  bool ball() const { return ball_; }  // node_grid.nn_search "ball"
 
   // Chooses the level from the node count and the AABB (once per batch). Returns the number of
   // levels folded by this call; `fold_cost` gets the cost of re-inserting into the finest level.
@@ -130,6 +146,17 @@ class MultiResGrid {
                      GridLookup& out) const;
   // True if the cell holds a node below `visible` (a host-side scan for the large-box fallback).
   bool holds_visible(const CellKey& cell, int level, std::uint32_t visible) const;
+  // The first-ring phase of a nearest lookup (the paper's search); returns the Manhattan
+  // distance of the ring it ended with (0: the query cell held nodes).
+  int first_ring(const Config& q, const GridView& view, GridLookup& out) const;
+  // After the first ring, ending at Manhattan distance `ring` from `center`: the cells whose box
+  // is nearer to q than the best node found so far, nearest box first (a best-first walk of the
+  // cell offsets, each offset reached from exactly one parent), skipping the cells within
+  // `ring`, which the first ring already read or counted. Stops when the nearest unread box is
+  // no nearer than the best node (the result is then the exact nearest of the visible nodes) or
+  // after nn_ball_cells cells.
+  void ball_search(const Config& q, const GridView& view, const CellKey& center, int ring,
+                   GridLookup& out) const;
 
   Config lower_, upper_;
   NodeGridConfig config_;
@@ -142,6 +169,8 @@ class MultiResGrid {
   int selected_;
   int nodes_ = 0;
   Config box_min_, box_max_;  // explored region AABB
+  bool ball_;
+  std::vector<Config> positions_;  // by node ID: the ball search compares as it goes
 };
 
 }  // namespace scalempa

@@ -26,6 +26,9 @@ bool reexecution_ran(const S& s) {
 bool nn_check_ran(const S& s) {
   return s.nn_checked > 0;
 }
+bool ball_ran(const S& s) {
+  return s.nn_ball_cells.count() > 0;
+}
 bool lookup_cycles_ran(const S& s) {
   return s.nn_lookup_cycles.count() > 0;
 }
@@ -48,6 +51,18 @@ const StatTable<PlanStats>& PlanStats::table() {
       D("nn_lookup_cycles", "cycles", StatMerge::kDistribution, &S::nn_lookup_cycles,
         "run --lookup-cycles: each nearest lookup's cycles in the Grid Search Engine")
           .when(lookup_cycles_ran),
+      D("nn_ball_cells", "cells", StatMerge::kDistribution, &S::nn_ball_cells,
+        "nn_search ball: cells read after the first ring, per nearest query")
+          .when(ball_ran),
+      D("nn_ball_queue", "cells", StatMerge::kDistribution, &S::nn_ball_queue,
+        "nn_search ball: the most cells waiting in its walk's queue at once, per nearest query")
+          .when(ball_ran),
+      D("nn_ball_bounds", "bounds", StatMerge::kSum, &S::nn_ball_bounds,
+        "nn_search ball: cell-to-query distance bounds computed")
+          .when(ball_ran),
+      D("nn_ball_capped", "queries", StatMerge::kSum, &S::nn_ball_capped,
+        "nn_search ball: nearest queries nn_ball_cells stopped before the bound did")
+          .when(ball_ran),
       D("probe_depth", "entries", StatMerge::kDistribution, &S::probe_depth,
         "node Grid Memory entries read per hash access"),
       D("obstacle_probe_depth", "entries", StatMerge::kDistribution, &S::obstacle_probe_depth,

@@ -29,6 +29,12 @@ struct PlanStats {
   // The accelerator model only (run --lookup-cycles): each nearest lookup's cycles in the Grid
   // Search Engine, from its call to its last cell's data (address unit, probes, port waits).
   IntDistribution nn_lookup_cycles;
+  // node_grid.nn_search "ball" only: cells its ball phase read per nearest query, the
+  // cell-to-query bounds it computed, and the lookups nn_ball_cells stopped short.
+  IntDistribution nn_ball_cells;
+  IntDistribution nn_ball_queue;  // the most cells waiting in its walk's queue, per query
+  std::int64_t nn_ball_bounds = 0;
+  std::int64_t nn_ball_capped = 0;
   IntDistribution probe_depth;           // Grid Memory entries read per hash access (node grid)
   IntDistribution obstacle_probe_depth;  // same, obstacle grid
   std::int64_t linked_hops = 0;

@@ -18,7 +18,7 @@ GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& c
   // DOF), hash (a multiply per DOF, dof - 1 additions). An insert updates the AABB (two
   // comparisons per DOF) and the node counter of every level. A level's density: a product over
   // the dimensions and a comparison.
-  OperationCounts address, insert, select;
+  OperationCounts address, insert, select, bound;
   address.multiplies = 2 * dof;
   address.additions = 2 * dof - 1;
   address.comparisons = 2 * dof;
@@ -27,9 +27,16 @@ GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& c
   insert.register_bits_written = 32.0 * levels;
   select.multiplies = dof;
   select.comparisons = 1;
+  // A ball cell's bound: per DOF the gap to the cell's slab (two subtractions, two comparisons)
+  // squared and summed, then one comparison with the best distance and the queue's ordering
+  // comparisons (one per level of a binary heap of the walk's open cells, about log2 of 64).
+  bound.multiplies = dof;
+  bound.additions = 3 * dof - 1;
+  bound.comparisons = 2 * dof + 1 + 6;
   cell_address_ = actions_.declare("cell_addresses", address);
   node_insert_ = actions_.declare("node_inserts", insert);
   level_select_ = actions_.declare("level_selects", select);
+  ball_bound_ = actions_.declare("ball_bounds", bound);
   // The address unit's time (one cell address per address_latency, a timing key, not a unit
   // count) is its own part; level selection and folding happen at a batch start, on the
   // tree-update logic's path.
@@ -145,17 +152,33 @@ void GridSearchEngine::begin_batch() {
   memory.charge(ctx_.clock, grid_done >= linked_done ? grid_booking : linked_booking, level_entry_);
 }
 
-int GridSearchEngine::nearest(const Config& q, std::int64_t batch, int* candidates) {
+int GridSearchEngine::nearest(const Config& q, std::int64_t batch, int* candidates,
+                              BallLookup* ball) {
   const std::int64_t t0 = ctx_.clock.now();
   const int id = index().nearest(q, index().batch_view(batch), task().stats);
-  *candidates = static_cast<int>(index().last_lookup().candidates.size());
   // Copied: another lane's lookup may overwrite the index's record while this one waits.
   const GridLookup& lookup = index().last_lookup();
+  const BallPhase& phase = lookup.ball;
+  const std::size_t ring_cells = phase.ran ? phase.first_access : lookup.accesses.size();
+  const std::size_t ring_nodes = phase.ran ? phase.first_candidate : lookup.candidates.size();
+  *candidates = static_cast<int>(ring_nodes);
+  ball->cells.assign(lookup.accesses.begin() + static_cast<std::ptrdiff_t>(ring_cells),
+                     lookup.accesses.end());
+  ball->candidates = static_cast<int>(lookup.candidates.size() - ring_nodes);
+  ball->bounds = phase.bounds;
   const UnlistedCells unlisted = lookup.unlisted;
-  const std::vector<CellAccess> accesses = lookup.accesses;
+  const std::vector<CellAccess> accesses(
+      lookup.accesses.begin(), lookup.accesses.begin() + static_cast<std::ptrdiff_t>(ring_cells));
   timed_accesses(accesses, false, unlisted);
   task().stats.nn_lookup_cycles.add(ctx_.clock.now() - t0);
   return id;
+}
+
+void GridSearchEngine::ball_lookup(const BallLookup& ball) {
+  // The bounds are computed as the walk goes, one per cell considered, beside the address
+  // unit's addresses; the cells read take their addresses and memory time.
+  actions_.count(ball_bound_, ball.bounds);
+  timed_accesses(ball.cells, false);
 }
 
 std::vector<int> GridSearchEngine::neighborhood(const Config& q, double r, std::int64_t batch,

@@ -22,7 +22,8 @@ class GridSearchEngine : public GridEngineIf {
   void begin_batch() override;
   // The grid's view is a register copy: no memory traffic.
   void replay_batch(std::int64_t batch) override { index().replay_batch(batch); }
-  int nearest(const Config& q, std::int64_t batch, int* candidates) override;
+  int nearest(const Config& q, std::int64_t batch, int* candidates, BallLookup* ball) override;
+  void ball_lookup(const BallLookup& ball) override;
   std::vector<int> neighborhood(const Config& q, double r, std::int64_t batch,
                                 int* candidates) override;
   bool insert(int id) override;
@@ -33,7 +34,7 @@ class GridSearchEngine : public GridEngineIf {
   void timed_accesses(const std::vector<CellAccess>& accesses, bool write,
                       const UnlistedCells& unlisted = {});
 
-  ActionCounter::Id cell_address_, node_insert_, level_select_;
+  ActionCounter::Id cell_address_, node_insert_, level_select_, ball_bound_;
   int address_entry_ = 0, level_entry_ = 0;  // critical-path entries
   AccessChains chains_;                      // the call's chains (kept to reuse its storage)
 };

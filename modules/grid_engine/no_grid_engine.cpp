@@ -16,9 +16,10 @@ class NoGridEngine : public GridEngineIf {
   ModuleDesign inventory() const override { return {"neighbor_search", "", {}, {}, {}}; }
   void begin_batch() override {}
   void replay_batch(std::int64_t) override {}
-  int nearest(const Config&, std::int64_t, int*) override {
+  int nearest(const Config&, std::int64_t, int*, BallLookup*) override {
     throw std::logic_error(lookup_error());
   }
+  void ball_lookup(const BallLookup&) override { throw std::logic_error(lookup_error()); }
   std::vector<int> neighborhood(const Config&, double, std::int64_t, int*) override {
     throw std::logic_error(lookup_error());
   }

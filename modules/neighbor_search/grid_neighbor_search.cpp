@@ -13,7 +13,7 @@ class GridNeighborSearch : public NeighborSearchModule {
     const Candidate& c = job.candidate;
     Found f;
     if (job.kind == SearchJob::kNearest) {
-      f.nearest = engine->nearest(c.x_rand, c.batch, &f.candidates);
+      f.nearest = engine->nearest(c.x_rand, c.batch, &f.candidates, &f.ball);
     } else {
       const double r = task().kernel.view(c.batch).radius;
       f.near = engine->neighborhood(c.x_new, r, c.batch, &f.candidates);

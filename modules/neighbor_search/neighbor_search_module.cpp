@@ -150,32 +150,58 @@ void NeighborSearchModule::collect_stage(int lane) {
   }
 }
 
-void NeighborSearchModule::distance_stage(int lane) {
+void NeighborSearchModule::distances(int lane, Item& item, int n) {
   Lane& L = lanes_[static_cast<std::size_t>(lane)];
   const int chunk = ctx_.arch.neighbor_search.distance_chunk;
   const int units_service = distance_units_.front()->service_entry();
   const int units_queue = distance_units_.front()->queue_entry();
+  const std::int64_t t0 = ctx_.clock.now();
+  // All tasks are counted before the first is queued, so a unit finishing the first cannot
+  // see the job as done while the lane still queues the rest.
+  L.pending = (n + chunk - 1) / chunk;
+  L.ready = t0;
+  L.last_taken = t0;
+  for (int first = 0; first < n; first += chunk)
+    chunks_->write(
+        {lane, std::min(chunk, n - first), item.job.candidate.index, item.job.candidate.batch});
+  item.job.path.charge(chunks_full_, ctx_.clock.now());
+  while (L.pending > 0) sc_core::wait(*L.chunks_done);
+  ctx_.clock.wait(L.ready - ctx_.clock.now());  // the last results leave the pipeline
+  // The job's time is its last task's: waiting for a unit, then on it and its pipeline.
+  item.job.path.charge(units_queue, L.last_taken);
+  item.job.path.charge(units_service, ctx_.clock.now(), L.distance_trace.where());
+}
+
+void NeighborSearchModule::ball_phase(int lane, Item& item) {
+  Lane& L = lanes_[static_cast<std::size_t>(lane)];
+  const BallLookup& ball = item.found.ball;
+  if (ball.cells.empty()) return;
+  const std::int64_t t0 = ctx_.clock.now();
+  {
+    // The engine's service in this stage's thread: the lane's lookup unit is held meanwhile
+    // only in the sense that this stage is (its next job waits in the FIFO before it).
+    PathScope scope(ctx_.paths, item.job.path, L.lookup->service_entry(), &L.lookup->name());
+    engine->ball_lookup(ball);
+  }
+  {
+    PathScope scope(ctx_.paths, item.job.path, collect_entry_, L.collect_trace.where());
+    tree_memory.access(ctx_.clock, 0, ball.candidates, false, false);
+  }
+  distances(lane, item, ball.candidates);
+  ctx_.trace.record(item.job.candidate.batch, "neighbor_search", L.distance_trace, "ball search",
+                    t0, ctx_.clock.now(), item.job.candidate.index);
+}
+
+void NeighborSearchModule::distance_stage(int lane) {
+  Lane& L = lanes_[static_cast<std::size_t>(lane)];
   for (;;) {
     Item item = L.to_distance->read();
     const std::int64_t t0 = ctx_.clock.now();
     StageBusy busy(L.distance_trace);
-    const int n = item.found.candidates;
-    // All tasks are counted before the first is queued, so a unit finishing the first cannot
-    // see the job as done while the lane still queues the rest.
-    L.pending = (n + chunk - 1) / chunk;
-    L.ready = t0;
-    L.last_taken = t0;
-    for (int first = 0; first < n; first += chunk)
-      chunks_->write(
-          {lane, std::min(chunk, n - first), item.job.candidate.index, item.job.candidate.batch});
-    item.job.path.charge(chunks_full_, ctx_.clock.now());
-    while (L.pending > 0) sc_core::wait(*L.chunks_done);
-    ctx_.clock.wait(L.ready - ctx_.clock.now());  // the last results leave the pipeline
-    // The job's time is its last task's: waiting for a unit, then on it and its pipeline.
-    item.job.path.charge(units_queue, L.last_taken);
-    item.job.path.charge(units_service, ctx_.clock.now(), L.distance_trace.where());
+    distances(lane, item, item.found.candidates);
     ctx_.trace.record(item.job.candidate.batch, "neighbor_search", L.distance_trace, "distance", t0,
                       ctx_.clock.now(), item.job.candidate.index);
+    ball_phase(lane, item);
     busy.end();
     L.to_finish->write(std::move(item));
   }

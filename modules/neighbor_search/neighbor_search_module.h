@@ -35,6 +35,10 @@ class NeighborSearchModule : public NeighborSearchIf {
     int nearest = -1;
     std::vector<int> near;
     int candidates = 0;  // nodes whose configuration must be read and compared
+    // A nearest lookup's ball phase (node_grid.nn_search "ball"): after the first ring's
+    // candidates are compared, the distance stage looks its cells up, collects and compares
+    // their nodes.
+    BallLookup ball;
   };
   // The functional search for one job, plus any lookup time of its own (grid-memory accesses).
   virtual Found find(const SearchJob& job) = 0;
@@ -48,6 +52,11 @@ class NeighborSearchModule : public NeighborSearchIf {
   void lookup_stage(int lane);
   void collect_stage(int lane);
   void distance_stage(int lane);
+  // Queues `n` candidates of the job in the lane's distance stage to the shared units and waits
+  // until the last results leave a unit's pipeline.
+  void distances(int lane, Item& item, int n);
+  // The ball phase of the job in the lane's distance stage, if it has one.
+  void ball_phase(int lane, Item& item);
   void finish_stage(int lane);
   void dedup_collect();
   void dedup_stage();

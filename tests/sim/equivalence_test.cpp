@@ -1,6 +1,6 @@
 // Functional equivalence: the timed model plans exactly what the untimed software grid planner
 // plans, for every robot, with batches of 1, 2 (default) and 4 samples, with the brute-force
-// variants of Collision Check and Neighbor Search, at speculation depths 1, 2 and 4, and with
+// variants of Collision Check and Neighbor Search, with either nearest search, at speculation depths 1, 2 and 4, and with
 // planner.termination: budget. Success, termination, path, path cost, nodes, iterations and the
 // whole final tree must match bit for bit.
 #include <string>
@@ -31,6 +31,12 @@ const std::vector<Variant>& variants() {
         {"planner.features.grid_neighbor_search", "false"}}},
       // T1 off: the serial Tree Refinement; the planner follows it to one sample per batch.
       {"serial_tr", {{"architecture.tree_refinement.variant", "serial"}}},
+      // Both nearest searches: the first ring alone, and the ball phase after it (cut short by a
+      // small cap, so the capped path runs too); the model times the ball phase in the lane's
+      // distance stage, after the first ring's nodes are compared.
+      {"nn_ring", {{"planner.node_grid.nn_search", "ring"}}},
+      {"nn_ball_cap2",
+       {{"planner.node_grid.nn_search", "ball"}, {"planner.node_grid.nn_ball_cells", "2"}}},
   };
   return v;
 }
@@ -77,7 +83,7 @@ std::string param_name(const testing::TestParamInfo<Param>& info) {
 INSTANTIATE_TEST_SUITE_P(AllRobots, EquivalenceTest,
                          testing::Combine(testing::Values("drone", "drone80", "viperx300", "rozum",
                                                           "baxter"),
-                                          testing::Range(0, 6)),
+                                          testing::Range(0, 8)),
                          param_name);
 
 // Speculative batches (architecture.tree_refinement.speculation_depth D): the model overlaps a

@@ -46,7 +46,8 @@ TEST_F(SimTest, GridEngineChargesTheCellsPastTheEnumerationBudget) {
       const GridLookup lookup = reference.last_lookup();
       const std::int64_t t = h.now();
       int candidates = -1;
-      EXPECT_EQ(engine->nearest(queries[i], 0, &candidates), want);
+      BallLookup ball;
+      EXPECT_EQ(engine->nearest(queries[i], 0, &candidates, &ball), want);
       EXPECT_EQ(candidates, static_cast<int>(lookup.candidates.size()));
       const std::int64_t took = h.now() - t;
       // The address unit over every probed cell, listed or counted.

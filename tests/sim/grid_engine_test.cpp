@@ -90,14 +90,15 @@ EngineRun check_against_grid_index(const Overrides& overrides) {
       const GridLookup lookup = reference.last_lookup();
       std::int64_t t = h.now();
       int candidates = -1;
-      EXPECT_EQ(engine->nearest(q, 0, &candidates), want);  // batch 0, the one begun
+      BallLookup ball;
+      EXPECT_EQ(engine->nearest(q, 0, &candidates, &ball), want);  // batch 0, the one begun
       EXPECT_EQ(candidates, static_cast<int>(lookup.candidates.size()));
       EXPECT_EQ(h.now() - t, lookup_cycles(a, lookup.accesses, false));
       std::vector<int> near;
       reference.near(q, r, near, stats);
       const GridLookup range = reference.last_lookup();
       t = h.now();
-      EXPECT_EQ(engine->neighborhood(q, r, 0, &candidates), near);
+      EXPECT_EQ(engine->neighborhood(q, r, 0, &candidates, &ball), near);
       EXPECT_EQ(candidates, static_cast<int>(range.candidates.size()));
       EXPECT_EQ(h.now() - t, lookup_cycles(a, range.accesses, false));
       out.nonempty_neighborhoods += near.empty() ? 0 : 1;
@@ -151,8 +152,9 @@ TEST_F(SimTest, NoGridEngineAcceptsInsertsAndRefusesLookups) {
     engine->begin_batch();
     EXPECT_EQ(h.now(), t0);
     int candidates = 0;
-    EXPECT_THROW(engine->nearest(h.task.task.start, 0, &candidates), std::logic_error);
-    EXPECT_THROW(engine->neighborhood(h.task.task.start, 1.0, 0, &candidates), std::logic_error);
+    BallLookup ball;
+    EXPECT_THROW(engine->nearest(h.task.task.start, 0, &candidates, &ball), std::logic_error);
+    EXPECT_THROW(engine->neighborhood(h.task.task.start, 1.0, 0, &candidates, &ball), std::logic_error);
   }));
 }
 
