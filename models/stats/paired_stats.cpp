@@ -25,6 +25,22 @@ double mean(const std::vector<double>& v) {
   return sum / static_cast<double>(v.size());
 }
 
+// The percentile bootstrap interval of the mean of `values`: `resamples` resamples of
+// values.size() draws with replacement, then the 2.5% and 97.5% quantiles of their means.
+Interval bootstrap_mean_interval(const std::vector<double>& values, std::uint64_t seed,
+                                 int resamples) {
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  const auto n = static_cast<std::uint64_t>(values.size());
+  for (double& m : means) {
+    double sum = 0;
+    for (std::uint64_t k = 0; k < n; ++k) sum += values[rng.below(n)];
+    m = sum / static_cast<double>(n);
+  }
+  std::sort(means.begin(), means.end());
+  return {quantile_sorted(means, 0.025), quantile_sorted(means, 0.975)};
+}
+
 }  // namespace
 
 SuccessRate wilson95(int successes, int trials) {
@@ -65,18 +81,28 @@ PairedRatio paired_ratio(const std::vector<double>& a, const std::vector<double>
   r.n = static_cast<int>(logs.size());
   if (logs.empty()) return r;
   r.geomean = std::exp(mean(logs));
-  Rng rng(seed);
-  std::vector<double> means(static_cast<std::size_t>(resamples));
-  const auto n = static_cast<std::uint64_t>(logs.size());
-  for (double& m : means) {
-    double sum = 0;
-    for (std::uint64_t k = 0; k < n; ++k) sum += logs[rng.below(n)];
-    m = sum / static_cast<double>(n);
-  }
-  std::sort(means.begin(), means.end());
-  r.ci95 =
-      Interval{std::exp(quantile_sorted(means, 0.025)), std::exp(quantile_sorted(means, 0.975))};
+  const Interval log_ci = bootstrap_mean_interval(logs, seed, resamples);
+  r.ci95 = Interval{std::exp(log_ci.lo), std::exp(log_ci.hi)};
   return r;
+}
+
+PairedDifference paired_difference(const std::vector<double>& a, const std::vector<double>& b,
+                                   std::uint64_t seed, int resamples) {
+  if (a.size() != b.size())
+    throw std::invalid_argument("paired_difference: lists of unequal length");
+  if (resamples < 1) throw std::invalid_argument("paired_difference: resamples must be >= 1");
+  std::vector<double> diffs;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!std::isfinite(a[i]) || !std::isfinite(b[i]))
+      throw std::invalid_argument("paired_difference: a value is not finite");
+    diffs.push_back(b[i] - a[i]);
+  }
+  PairedDifference d;
+  d.n = static_cast<int>(diffs.size());
+  if (diffs.empty()) return d;
+  d.mean = mean(diffs);
+  d.ci95 = bootstrap_mean_interval(diffs, seed, resamples);
+  return d;
 }
 
 std::vector<std::size_t> both_solved(const std::vector<bool>& a, const std::vector<bool>& b) {

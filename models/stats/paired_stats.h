@@ -4,7 +4,9 @@
 // divides two means of different task mixes:
 //   wilson95       a success rate with its 95% Wilson score interval;
 //   paired_ratio   over the tasks both solved, the per-task ratio B/A, its geometric mean and a
-//                  seeded 95% percentile bootstrap interval of that geometric mean.
+//                  seeded 95% percentile bootstrap interval of that geometric mean;
+//   paired_difference  over all the tasks, the mean of the per-task difference B - A (a success
+//                  0/1 per task: the success difference) and the same bootstrap's interval.
 // The bootstrap is deterministic: a fixed seed and the project's own generator (models/util/rng.h)
 // draw the same resamples on every platform, so reruns print identical intervals.
 // Plain C++, no SystemC.
@@ -49,6 +51,25 @@ struct PairedRatio {
 // no ratio.
 PairedRatio paired_ratio(const std::vector<double>& a, const std::vector<double>& b,
                          std::uint64_t seed = kBootstrapSeed, int resamples = kBootstrapResamples);
+
+struct PairedDifference {
+  int n = 0;                     // the pairs the difference is over
+  std::optional<double> mean;    // of b[i] - a[i]; none when n == 0
+  std::optional<Interval> ci95;  // 95% percentile bootstrap interval of the mean
+  // The verdicts a table may print: B is larger (smaller) than A, the interval excluding 0.
+  bool above_zero() const { return ci95 && ci95->lo > 0.0; }
+  bool below_zero() const { return ci95 && ci95->hi < 0.0; }
+  bool resolved() const { return above_zero() || below_zero(); }
+};
+
+// The mean of b[i] - a[i] over every pair (the caller passes the tasks both ran, in task order;
+// for success, 1 solved and 0 not), with a percentile bootstrap interval drawn as paired_ratio
+// draws its (the same generator, seed and resamples, the pairs resampled with replacement).
+// Every value must be finite. Identical inputs give exactly 0 with interval [0, 0]; no pair gives
+// no difference.
+PairedDifference paired_difference(const std::vector<double>& a, const std::vector<double>& b,
+                                   std::uint64_t seed = kBootstrapSeed,
+                                   int resamples = kBootstrapResamples);
 
 // The indices of the tasks both solved.
 std::vector<std::size_t> both_solved(const std::vector<bool>& a, const std::vector<bool>& b);
