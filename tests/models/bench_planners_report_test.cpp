@@ -298,21 +298,34 @@ TEST(BenchPlannersReport, GivesWorkTimeAndGridLookupQualityPerSetting) {
     }
   }
 
-  const auto lookup = table(md, "| setting | NN queries |");
+  // One row per setting and grid planner (grid alone here).
+  const auto lookup = table(md, "| setting | planner | NN queries |");
   ASSERT_EQ(lookup.size(), 1 + settings.size());
   const auto& lh = lookup[0];
   const int l_hit = column(lh, "NN hit rate");
   const int l_exact = column(lh, "NN exact match");
   const int l_visited = column(lh, "visited cells / NN query");
   const int l_depth99 = column(lh, "node-grid probe depth p99");
-  for (const char* name : {"SAT candidates / OBB", "node-grid probe depth mean",
-                           "obstacle-grid probe depth mean", "NN distance increase"})
+  const int l_mismatch = column(lh, "NN mismatch increase");
+  const int l_paper = column(lh, "paper: exact match");
+  for (const char* name :
+       {"SAT candidates / OBB", "node-grid probe depth mean", "obstacle-grid probe depth mean",
+        "NN distance increase", "paper: mismatch increase"})
     column(lh, name);
   for (std::size_t r = 1; r < lookup.size(); ++r) {
     const auto& row = lookup[r];
     ASSERT_EQ(row.size(), lh.size());
     const Json& g = settings[r - 1].at("planners").at("grid").at("grid_lookup");
     EXPECT_EQ(row[0], settings[r - 1].at("name").get<std::string>());
+    EXPECT_EQ(row[1], "grid");
+    EXPECT_EQ(row[static_cast<std::size_t>(l_paper)], "93.1%");  // the paper's Table II, drone
+    // Over the misses only, so at least the mean over all queries.
+    if (g.at("nn_exact_match_rate").get<double>() < 1) {
+      EXPECT_GE(g.at("nn_mismatch_increase_mean").get<double>(),
+                g.at("nn_distance_increase_mean").get<double>());
+      EXPECT_NEAR(percent(row[static_cast<std::size_t>(l_mismatch)]),
+                  g.at("nn_mismatch_increase_mean").get<double>(), 1e-3);
+    }
     const double hit = percent(row[static_cast<std::size_t>(l_hit)]);
     EXPECT_GE(hit, 0);
     EXPECT_LE(hit, 1);

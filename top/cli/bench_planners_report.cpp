@@ -1,6 +1,7 @@
 // bench-planners' report: the Markdown tables (stdout and --out: work and time per planner with
-// the grid planner's comparisons, and the grid planner's lookup quality) and the JSON file
-// (--json), with the host and build they were measured on.
+// the grid planner's comparisons, the grid planners' lookup quality, and the per-robot paired
+// comparison of bench_planners_per_robot.cpp) and the JSON file (--json), with the host and
+// build they were measured on.
 #include <sched.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 
 #include "models/geometry/sat.h"
 #include "top/cli/bench_planners.h"
+#include "top/report/paper_nn_exactness.h"
 
 namespace scalempa::bench_planners {
 namespace {
@@ -68,6 +70,7 @@ struct GridLookup {
   std::int64_t nn_checked = 0;
   double nn_exact_match_rate = std::nan("");
   double nn_distance_increase = std::nan("");
+  double nn_mismatch_increase = std::nan("");  // over the queries that missed (the paper's)
 };
 
 GridLookup grid_lookup(const Totals& t) {
@@ -93,9 +96,19 @@ GridLookup grid_lookup(const Totals& t) {
     if (rate.ran(c)) {
       g.nn_exact_match_rate = rate.number(c);
       g.nn_distance_increase = table.at("nn_distance_increase").number(c);
+      if (c.nn_mismatch_increase.count() > 0)
+        g.nn_mismatch_increase = table.at("nn_mismatch_increase").number(c);
     }
   }
   return g;
+}
+
+// How the tasks ended, by PlanResult::termination, in a fixed order (every kind, 0 if none).
+Json stops_json(const Totals& t) {
+  Json j = Json::object();
+  for (const char* k : {"solved", "iteration_cap", "memory_full", "time_limit", "budget"})
+    j[k] = t.stops(k);
+  return j;
 }
 
 Json totals_json(const Totals& t, int dof) {
@@ -114,6 +127,7 @@ Json totals_json(const Totals& t, int dof) {
              number_or_null(t.per_iteration(static_cast<double>(t.distance_evals)))},
             {"sat_tests_per_iteration",
              number_or_null(t.per_iteration(static_cast<double>(t.sat_tests)))},
+            {"stops", stops_json(t)},
             {"stats", t.stats.to_json()}};
   if (t.nn_check_ran) {
     const GridLookup g = grid_lookup(t);
@@ -128,6 +142,7 @@ Json totals_json(const Totals& t, int dof) {
         {"nn_checked", g.nn_checked},
         {"nn_exact_match_rate", number_or_null(g.nn_exact_match_rate)},
         {"nn_distance_increase_mean", number_or_null(g.nn_distance_increase)},
+        {"nn_mismatch_increase_mean", number_or_null(g.nn_mismatch_increase)},
         {"nn_check_same_plan", t.nn_check_plan_differs == 0}};
   }
   j["per_task"] = t.per_task;
@@ -222,7 +237,8 @@ std::string fmt_ms(double ms) {
 
 std::string markdown(const std::vector<SettingResult>& results,
                      const std::vector<std::string>& planners, int tasks, std::int64_t seed,
-                     const std::string& host, const std::string& build) {
+                     const std::vector<std::string>& sets, const std::string& host,
+                     const std::string& build) {
   const std::string subject = grid_subject(planners);
   const int grid = index_of(planners, subject);
   const int multiplies = sat_full_op_count().multiplies;
@@ -237,7 +253,13 @@ std::string markdown(const std::vector<SettingResult>& results,
        "ScaleMPA algorithm (multi-resolution hash grids, obstacle hash grid, batches and "
        "speculation as the accelerator plans); grid-serial = the same grids one sample at a time "
        "on the whole tree (batch 1, depth 1: the algorithm as a single-threaded CPU runs it); "
-       "ompl = OMPL's RRTstar.\n\n";
+       "ompl = OMPL's RRTstar.";
+  if (!sets.empty()) {
+    o << " Every setting's config with";
+    for (std::size_t i = 0; i < sets.size(); ++i) o << (i ? ", " : " ") << "--set " << sets[i];
+    o << ".";
+  }
+  o << "\n\n";
   o << "Work = SAT tests x " << multiplies
     << " + distance evaluations x D, in multiplications: " << multiplies
     << " per full 15-axis OBB SAT test (sat_full_op_count().multiplies), D per distance in the "
@@ -251,6 +273,9 @@ std::string markdown(const std::vector<SettingResult>& results,
   o << "). Per-iteration values are totals over all tasks divided by the iterations (samples "
        "drawn) of all tasks. Mean ms: host wall time per task (PlanResult.wall_ms), over all "
        "tasks including failed ones. Mean path cost: over the tasks the planner solved. "
+       "Memory-full stops: tasks that ended because a memory was full (termination "
+       "memory_full: the Exploration Tree Memory, architecture.memories.exploration_tree.nodes, "
+       "or a hash-grid memory). "
     << kNone << ": no value (nothing solved, no iterations, no lookups).\n\n";
 
   o << "### Work and time\n\n";
@@ -265,6 +290,7 @@ std::string markdown(const std::vector<SettingResult>& results,
                                    "planner",
                                    "tasks",
                                    "success",
+                                   "memory-full stops",
                                    "iterations",
                                    "work / iteration",
                                    "distance evals / iteration",
@@ -293,8 +319,8 @@ std::string markdown(const std::vector<SettingResult>& results,
     for (std::size_t i = 0; i < planners.size(); ++i) {
       const Totals& t = r.planners[i];
       o << "| " << r.setting.name() << " | " << planners[i] << " | " << t.tasks << " | "
-        << fmt_pct(t.success_rate()) << " | " << t.iterations << " | "
-        << fmt_amount(t.per_iteration(t.work(r.dof))) << " | "
+        << fmt_pct(t.success_rate()) << " | " << t.stops("memory_full") << " | " << t.iterations
+        << " | " << fmt_amount(t.per_iteration(t.work(r.dof))) << " | "
         << fmt_amount(t.per_iteration(static_cast<double>(t.distance_evals))) << " | "
         << fmt_amount(t.per_iteration(static_cast<double>(t.sat_tests))) << " | "
         << fmt_ms(t.mean_ms()) << " | " << fmt_or_none(t.mean_cost(), 2) << " |";
@@ -314,44 +340,57 @@ std::string markdown(const std::vector<SettingResult>& results,
     }
   }
 
-  if (grid < 0) return o.str();
-  o << "\n### Grid lookup quality\n\n";
-  o << "The lookups of " << subject
-    << ", merged over the tasks as in scalempa plan's report (its "
-       "stats block). NN hit rate: nearest queries whose (clamped) cell held nodes "
-       "(grid_hit_rate). Visited cells: node-grid cells looked up per nearest query. SAT "
-       "candidates: obstacles tested per robot OBB per check point (sat_candidates_per_obb). "
-       "Probe depth: Grid Memory entries read per hash access, node grid and obstacle grid. NN "
-       "exact match and distance increase: from a second pass over the same tasks with the "
-       "exact nearest neighbour computed on the side (scalempa plan --nn-check; the plans are "
-       "the same): the queries whose grid answer is as near as the exact nearest neighbour, and "
-       "the mean over all queries of (d_grid - d_exact) / d_exact.\n\n";
-  header({"setting", "NN queries", "NN hit rate", "visited cells / NN query",
-          "SAT candidates / OBB", "node-grid probe depth mean", "node-grid probe depth p99",
-          "obstacle-grid probe depth mean", "NN exact match", "NN distance increase"},
-         1);
-  for (const SettingResult& r : results) {
-    if (!r.error.empty()) {
-      o << "| " << r.setting.name() << " | tasks could not be generated |\n";
-      continue;
+  if (grid >= 0) {
+    o << "\n### Grid lookup quality\n\n";
+    o << "The lookups of each grid planner that ran, merged over the tasks as in scalempa plan's "
+         "report (its stats block). NN hit rate: nearest queries whose (clamped) cell held nodes "
+         "(grid_hit_rate). Visited cells: node-grid cells looked up per nearest query. SAT "
+         "candidates: obstacles tested per robot OBB per check point (sat_candidates_per_obb). "
+         "Probe depth: Grid Memory entries read per hash access, node grid and obstacle grid. NN "
+         "exact match, distance increase and mismatch increase: from a second pass over the same "
+         "tasks with the exact nearest neighbour computed on the side (scalempa plan --nn-check; "
+         "the plans are the same): the queries whose grid answer is as near as the exact nearest "
+         "neighbour, the mean over all queries of (d_grid - d_exact) / d_exact, and the same mean "
+         "over the queries that missed (nn_mismatch_increase, the paper's definition). Paper: "
+         "the robot's row of the paper's Table II (exact match, and the distance increase of the "
+         "mismatches).\n\n";
+    header({"setting", "planner", "NN queries", "NN hit rate", "visited cells / NN query",
+            "SAT candidates / OBB", "node-grid probe depth mean", "node-grid probe depth p99",
+            "obstacle-grid probe depth mean", "NN exact match", "NN distance increase",
+            "NN mismatch increase", "paper: exact match", "paper: mismatch increase"},
+           2);
+    for (const SettingResult& r : results) {
+      if (!r.error.empty()) {
+        o << "| " << r.setting.name() << " | all | tasks could not be generated |\n";
+        continue;
+      }
+      const PaperNnExactness* paper = paper_nn_exactness(r.setting.robot);
+      for (std::size_t i = 0; i < planners.size(); ++i) {
+        const Totals& t = r.planners[i];
+        if (!t.nn_check_ran) continue;
+        const GridLookup g = grid_lookup(t);
+        std::string exact = fmt_pct(g.nn_exact_match_rate);
+        if (t.nn_check_plan_differs > 0)  // never expected: the check does not change the plan
+          exact += " (" + std::to_string(t.nn_check_plan_differs) + " tasks planned differently)";
+        o << "| " << r.setting.name() << " | " << planners[i] << " | " << g.nn_queries << " | "
+          << fmt_pct(g.hit_rate) << " | " << fmt_amount(g.visited_cells_mean) << " | "
+          << fmt_amount(g.sat_candidates_per_obb_mean) << " | " << fmt_amount(g.probe_depth_mean)
+          << " | " << fmt_or_none(g.probe_depth_p99, 0) << " | "
+          << fmt_amount(g.obstacle_probe_depth_mean) << " | " << exact << " | "
+          << fmt_pct(g.nn_distance_increase) << " | " << fmt_pct(g.nn_mismatch_increase) << " | "
+          << (paper ? fmt_pct(paper->exact_match_rate) : kNone) << " | "
+          << (paper ? fmt_pct(paper->mismatch_increase) : kNone) << " |\n";
+      }
     }
-    const Totals& t = r.planners[static_cast<std::size_t>(grid)];
-    const GridLookup g = grid_lookup(t);
-    std::string exact = fmt_pct(g.nn_exact_match_rate);
-    if (t.nn_check_plan_differs > 0)  // never expected: the check does not change the plan
-      exact += " (" + std::to_string(t.nn_check_plan_differs) + " tasks planned differently)";
-    o << "| " << r.setting.name() << " | " << g.nn_queries << " | " << fmt_pct(g.hit_rate) << " | "
-      << fmt_amount(g.visited_cells_mean) << " | " << fmt_amount(g.sat_candidates_per_obb_mean)
-      << " | " << fmt_amount(g.probe_depth_mean) << " | " << fmt_or_none(g.probe_depth_p99, 0)
-      << " | " << fmt_amount(g.obstacle_probe_depth_mean) << " | " << exact << " | "
-      << fmt_pct(g.nn_distance_increase) << " |\n";
   }
+  o << per_robot_markdown(per_robot(results, planners));
   return o.str();
 }
 
 Json results_json(const std::vector<SettingResult>& results,
                   const std::vector<std::string>& planners, int tasks, std::int64_t seed,
-                  const std::string& host, const std::string& build, double total_s) {
+                  const std::vector<std::string>& sets, const std::string& host,
+                  const std::string& build, double total_s) {
   Json root;
   root["format"] = "scalempa-bench-planners";
   root["version"] = 1;  // keys are only ever added, so readers of version 1 still work
@@ -360,6 +399,7 @@ Json results_json(const std::vector<SettingResult>& results,
   root["tasks_per_setting"] = tasks;
   root["seed"] = seed;
   root["planners"] = planners;
+  root["sets"] = sets;  // the --set overrides, as given, applied to every setting
   root["work_definition"] = "sat_tests * sat_multiplies + distance_evals * dof";
   root["per_iteration_definition"] = "total over the tasks / iterations over the tasks";
   root["grid_vs_definition"] =
@@ -412,6 +452,19 @@ Json results_json(const std::vector<SettingResult>& results,
     settings.push_back(s);
   }
   root["settings"] = settings;
+  // Per robot, the settings' tasks pooled and paired task by task (bench_planners_per_robot.cpp).
+  root["per_robot_definition"] =
+      "comparisons: each grid planner against each other planner over the same tasks of all of "
+      "the robot's settings; success with Wilson 95% intervals; success_difference = mean of "
+      "solved_planner - solved_against (0/1) with a 95% percentile bootstrap interval; "
+      "iteration_ratio and path_cost_ratio = geometric mean over the tasks both solved of "
+      "planner / against with a 95% percentile bootstrap interval; iterations_no_worse = "
+      "iteration_ratio.ci95[0] <= 1; success_same = success_difference.ci95 contains 0; "
+      "memory_full_stops = tasks that ended memory_full. nn_exactness: each grid planner's "
+      "nn-check pass merged over the robot's settings, with the paper's Table II row";
+  const std::vector<RobotResult> robots = per_robot(results, planners);
+  root["per_robot"] = per_robot_json(robots);
+  root["nn_exactness_mean_of_robots"] = per_robot_exactness_mean_json(robots);
   return root;
 }
 

@@ -1,8 +1,9 @@
 // bench-planners' runs: the standard settings (five drone workspaces, five obstacle counts per
 // arm), the planner list, and one setting's run: its config with the workload and stride
 // replaced, its generated tasks, and every planner on every task (one planner object per
-// setting), with progress lines on stderr; for the grid planner a second pass with the
-// nearest-neighbour check (scalempa plan --nn-check) for the lookup-quality table.
+// setting), with progress lines on stderr; for each grid planner a second pass with the
+// nearest-neighbour check (scalempa plan --nn-check) for the lookup-quality table. A --set
+// applies to every setting's config as `plan` applies it.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "models/config/resolve_config.h"
 #include "models/config/run_config.h"
 #include "models/planning/planner.h"
 #include "models/util/input_error.h"
 #include "models/workload/workload.h"
 #include "top/cli/bench_planners.h"
+#include "top/cli/checked_run.h"
 
 namespace scalempa::bench_planners {
 
@@ -78,7 +81,7 @@ struct Outcome {
   }
 };
 
-// The grid planner's lookup-quality pass: the same tasks again, on a fresh planner object as
+// A grid planner's lookup-quality pass: the same tasks again, on a fresh planner object as
 // the timed pass had, with PlanOptions::nn_check (scalempa plan --nn-check's code path), which
 // computes the exact nearest neighbour beside every grid answer and never changes the plan.
 // Only the nn_* counts are kept; a task planned differently from the timed pass is counted in
@@ -106,19 +109,35 @@ void nn_check_pass(Totals& t, const std::vector<Outcome>& timed, const RunConfig
 
 }  // namespace
 
-SettingResult run_setting(const Setting& setting, const std::vector<std::string>& planners,
-                          int tasks, std::int64_t seed, int number, int count) {
-  SettingResult out;
-  out.setting = setting;
-  const std::string tag =
-      "[" + std::to_string(number) + "/" + std::to_string(count) + "] " + setting.name();
-  RunConfig config = load_run_config(default_config_dir() + "/" + setting.robot + ".yaml");
+RunConfig setting_config(const Setting& setting, const Overrides& sets, int tasks,
+                         std::int64_t seed) {
+  for (const auto& [key, value] : sets) {
+    // What the setting replaces: a --set of it would be silently overwritten.
+    const bool replaced = key == "robot" || key.rfind("robot.", 0) == 0 || key == "workload" ||
+                          key.rfind("workload.", 0) == 0 || key == "planner.stride";
+    if (replaced) {
+      throw InputError("--set " + cut_value(key) + "=" + cut_value(value) + ": " + cut_value(key) +
+                       ": bench-planners sets the robot, workload and stride per setting "
+                       "(--settings, --tasks, --seed)");
+    }
+  }
+  RunConfig config =
+      load_checked_config(default_config_dir() + "/" + setting.robot + ".yaml", sets);
   config.workload.tasks_file.clear();
   if (setting.robot == "drone") config.workload.workspace = setting.workspace;
   config.workload.obstacles = setting.obstacles;
   config.workload.tasks = tasks;
   config.workload.seed = seed;
   config.planner.stride = setting.stride;
+  return config;
+}
+
+SettingResult run_setting(const Setting& setting, const RunConfig& config,
+                          const std::vector<std::string>& planners, int number, int count) {
+  SettingResult out;
+  out.setting = setting;
+  const std::string tag =
+      "[" + std::to_string(number) + "/" + std::to_string(count) + "] " + setting.name();
 
   const auto g0 = Clock::now();
   Workload workload;
@@ -136,43 +155,56 @@ SettingResult run_setting(const Setting& setting, const std::vector<std::string>
             << " ms\n";
 
   const PlanOptions options;
-  const std::string subject = grid_subject(planners);
   for (const std::string& name : planners) {
     auto planner = make_planner(name, config.planner, workload.robot);
     Totals t;
-    std::vector<Outcome> timed;  // the grid planner's, for the nn-check pass to match
+    std::vector<Outcome> timed;  // a grid planner's, for its nn-check pass to match
     const auto p0 = Clock::now();
     for (const Task& task : workload.tasks.tasks) {
       const PlanResult r = planner->plan(task, options);
-      ++t.tasks;
-      t.wall_ms += r.wall_ms;
-      t.iterations += r.iterations;
-      t.sat_tests += r.stats.sat_tests;
-      t.distance_evals += r.stats.distance_evals;
-      t.stats.merge(r.stats);
-      t.task_cost.push_back(r.success ? r.path_cost : std::nan(""));
-      if (r.success) {
-        ++t.successes;
-        t.path_cost += r.path_cost;
-      }
-      t.per_task.push_back({{"id", r.task_id},
-                            {"success", r.success},
-                            {"termination", r.termination},
-                            {"path_cost", r.success ? Json(r.path_cost) : Json(nullptr)},
-                            {"iterations", r.iterations},
-                            {"wall_ms", r.wall_ms},
-                            {"sat_tests", r.stats.sat_tests},
-                            {"distance_evals", r.stats.distance_evals}});
-      if (name == subject) timed.push_back(Outcome::of(r));
+      t.add(r);
+      if (is_grid_planner(name)) timed.push_back(Outcome::of(r));
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - p0).count();
     std::cerr << tag << ": " << name << ": " << t.successes << "/" << t.tasks << " solved, mean "
               << fmt_ms(t.mean_ms()) << " ms/task, " << t.sat_tests << " SAT tests, "
-              << t.distance_evals << " distance evals (" << fixed(elapsed, 1) << " s)\n";
-    if (name == subject) nn_check_pass(t, timed, config, workload, tag, name);
+              << t.distance_evals << " distance evals, " << t.stops("memory_full")
+              << " memory-full stops (" << fixed(elapsed, 1) << " s)\n";
+    if (is_grid_planner(name)) nn_check_pass(t, timed, config, workload, tag, name);
     out.planners.push_back(std::move(t));
   }
   return out;
+}
+
+void Totals::add(const PlanResult& r) {
+  ++tasks;
+  wall_ms += r.wall_ms;
+  iterations += r.iterations;
+  sat_tests += r.stats.sat_tests;
+  distance_evals += r.stats.distance_evals;
+  stats.merge(r.stats);
+  task_id.push_back(r.task_id);
+  task_solved.push_back(r.success);
+  task_iterations.push_back(static_cast<double>(r.iterations));
+  task_cost.push_back(r.success ? r.path_cost : std::nan(""));
+  task_termination.push_back(r.termination);
+  if (r.success) {
+    ++successes;
+    path_cost += r.path_cost;
+  }
+  per_task.push_back({{"id", r.task_id},
+                      {"success", r.success},
+                      {"termination", r.termination},
+                      {"path_cost", r.success ? Json(r.path_cost) : Json(nullptr)},
+                      {"iterations", r.iterations},
+                      {"wall_ms", r.wall_ms},
+                      {"sat_tests", r.stats.sat_tests},
+                      {"distance_evals", r.stats.distance_evals}});
+}
+
+int Totals::stops(const std::string& termination) const {
+  return static_cast<int>(
+      std::count(task_termination.begin(), task_termination.end(), termination));
 }
 
 }  // namespace scalempa::bench_planners

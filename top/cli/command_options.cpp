@@ -142,6 +142,7 @@ std::vector<CommandSpec> make_specs() {
         {"--planners", "P,...", "tree,grid-serial,grid,ompl",
          "the planners to run, of " + planner_choices(", ")},
         {"--settings", "all|drone|arms|ROBOT", "all", "the settings to run"},
+        {"--set", "KEY.PATH=VALUE", "", "override one config key in every setting (repeatable)"},
         {"--out", "FILE.md", "", "also write the tables to a Markdown file"},
         {"--json", "FILE", "", "write the raw results as JSON"}},
        ""});
