@@ -27,6 +27,7 @@
 #include "models/util/output_files.h"
 #include "top/cli/args.h"
 #include "top/cli/bench_planners.h"
+#include "top/cli/checked_run.h"
 #include "top/cli/commands.h"
 
 namespace scalempa {
@@ -53,6 +54,8 @@ int cmd_bench_planners(int argc, char** argv) {
   // Reserved before the runs: a bad path (or --out and --json the same file) fails at once.
   OutputFiles outputs;
   outputs.input_folder("the config folder", default_config_dir());  // the robots' files
+  // and any file a --set names (an architecture or technology table elsewhere).
+  for (const RunConfig& c : configs) name_config_inputs(outputs, c, "");
   if (args.has("--out")) outputs.reserve("--out", args.get("--out"));
   if (args.has("--json")) outputs.reserve("--json", args.get("--json"));
 
