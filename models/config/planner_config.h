@@ -39,6 +39,12 @@ struct NodeGridConfig {
   // (exact when the bound does not stop it).
   std::string nn_search = "ring";
   int nn_ball_cells = 64;
+  // The walk's queue of cells still to consider, nearest first (entries; a full queue drops
+  // its farthest): the hardware's, so the software planner's walk is the same.
+  int nn_ball_queue = 16;
+  // The level the ball walks: "finest" (every level holds every node, and a fine cell brings
+  // fewer nodes from beyond the radius) or "selected", the first ring's.
+  std::string nn_ball_level = "finest";
   // The Multi-resolution Hash-grid Memory's sizes. Not keys here: they are the memory's, set in
   // architecture.memories.multires_hash_grid and copied in when a run config is loaded, so the
   // software planner and the model size the same memory from one key each.
@@ -65,6 +71,10 @@ struct NodeGridConfig {
            "nearest search: first non-empty ring, or also the cells nearer than the best found");
     v.integer("nn_ball_cells", nn_ball_cells, between(1, 1 << 20),
               "most cells the ball search reads after the first ring");
+    v.text("nn_ball_level", nn_ball_level, {"finest", "selected"},
+           "level of the ball search's cells (finest active, or the first ring's)");
+    v.integer("nn_ball_queue", nn_ball_queue, between(1, 1 << 16),
+              "entries of the ball search's queue of cells to consider");
     v.check(finest_cell == 0 || finest_cell >= 1e-6, "finest_cell",
             "a cell side must be 0 (10 x stride) or at least 1e-6");
   }

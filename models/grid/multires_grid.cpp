@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
 
 namespace scalempa {
 
@@ -15,7 +14,8 @@ MultiResGrid::MultiResGrid(const Config& lower, const Config& upper, const NodeG
       config_(config),
       hashing_(hashing),
       range_finest_(config.range_level == "finest"),
-      ball_(config.nn_search == "ball") {
+      ball_(config.nn_search == "ball"),
+      ball_finest_(config.nn_ball_level == "finest") {
   const int n = multi_resolution ? config.levels : 1;
   const int dims = static_cast<int>(lower.size());
   linked_ = std::make_unique<LinkedMemory>(config.linked_chunks, config.chunk_capacity);
@@ -156,7 +156,7 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
   const int ring = first_ring(q, view, out);
   if (!ball_ || out.candidates.empty()) return;
   const Config clamped = q.cwiseMax(view.box_min).cwiseMin(view.box_max);
-  ball_search(q, view, cell_at(clamped, view.level), ring, out);
+  ball_search(q, view, cell_at(clamped, view.level), ring, clamped, out);
 }
 
 int MultiResGrid::first_ring(const Config& q, const GridView& view, GridLookup& out) const {
@@ -262,12 +262,29 @@ int MultiResGrid::first_ring(const Config& q, const GridView& view, GridLookup& 
   return nearest;
 }
 
-void MultiResGrid::ball_search(const Config& q, const GridView& view, const CellKey& center,
-                               int ring, GridLookup& out) const {
-  const int l = view.level;
+void MultiResGrid::ball_search(const Config& q, const GridView& view, const CellKey& ring_center,
+                               int ring, const Config& clamped, GridLookup& out) const {
+  // Level 0 is never folded, so it is the finest active level of every view.
+  const int l = ball_finest_ ? 0 : view.level;
   const double side = levels_[static_cast<std::size_t>(l)].cell;
+  const double ring_side = levels_[static_cast<std::size_t>(view.level)].cell;
   const CellKey lo = cell_at(view.box_min, l), hi = cell_at(view.box_max, l);
+  const CellKey center = cell_at(clamped, l);
   const int dims = center.dims;
+  // True if the first ring already read (or counted as empty) every node `cell` can hold: the
+  // ring's level cells its box overlaps are all within `ring` of the ring's centre.
+  const auto covered = [&](const CellKey& cell) {
+    if (l == view.level) return manhattan(cell, ring_center) <= ring;
+    int far = 0;
+    for (int i = 0; i < dims; ++i) {
+      const double a = cell[i] * side, b = (cell[i] + 1) * side;
+      const int first = static_cast<int>(std::floor(a / ring_side));
+      const int last = static_cast<int>(std::ceil(b / ring_side)) - 1;
+      far += std::max(std::abs(first - ring_center[i]), std::abs(last - ring_center[i]));
+      if (far > ring) return false;
+    }
+    return true;
+  };
   BallPhase& ball = out.ball;
   ball.ran = true;
   ball.first_access = out.accesses.size();
@@ -299,30 +316,41 @@ void MultiResGrid::ball_search(const Config& q, const GridView& view, const Cell
     int last;  // its last non-zero dimension (-1: the centre)
     int sign;
   };
-  const auto later = [](const Entry& a, const Entry& b) {
+  // The walk's queue, nearest entry last; ties in cell order, so the walk is deterministic.
+  // Bounded as the hardware's is (nn_ball_queue entries): a push into a full queue drops its
+  // farthest entry (or the pushed one, if that is the farthest).
+  const auto farther = [](const Entry& a, const Entry& b) {
     if (a.bound != b.bound) return a.bound > b.bound;
     return std::lexicographical_compare(b.cell.c.begin(), b.cell.c.begin() + b.cell.dims,
                                         a.cell.c.begin(), a.cell.c.begin() + a.cell.dims);
   };
-  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> open(later);
+  std::vector<Entry> open;
+  const auto capacity = static_cast<std::size_t>(config_.nn_ball_queue);
+  const auto enqueue = [&](const Entry& e) {
+    open.insert(std::upper_bound(open.begin(), open.end(), e, farther), e);
+    if (open.size() > capacity) {
+      open.erase(open.begin());
+      ++ball.dropped;
+    }
+    ball.open_peak = std::max(ball.open_peak, static_cast<std::int64_t>(open.size()));
+  };
   const auto push = [&](const CellKey& cell, int last, int sign) {
     if (cell[last] < lo[last] || cell[last] > hi[last]) return;
     const double b = bound(cell);
-    if (b < best) open.push({b, cell, last, sign});
-    ball.open_peak = std::max(ball.open_peak, static_cast<std::int64_t>(open.size()));
+    if (b < best) enqueue({b, cell, last, sign});
   };
-  open.push({bound(center), center, -1, 0});
+  enqueue({bound(center), center, -1, 0});
   int read = 0;
   std::int64_t popped = 0;
   while (!open.empty()) {
-    const Entry e = open.top();
-    open.pop();
+    const Entry e = open.back();
+    open.pop_back();
     if (e.bound >= best) break;  // no unread cell can hold a nearer node
     if (++popped > kEnumerationBudget) {
       ball.capped = true;  // a host bound, far beyond any cap a design would set
       break;
     }
-    if (manhattan(e.cell, center) > ring) {
+    if (!covered(e.cell)) {
       if (read == config_.nn_ball_cells) {
         ball.capped = true;
         break;

@@ -6,9 +6,10 @@
 // unless `range_level` says otherwise). Queries are clamped into the AABB; a query whose cell is
 // empty scans rings of growing Manhattan distance (in cells, within the AABB) until it finds
 // non-empty cells; with node_grid.nn_search "ball" it then reads, nearest first, every further
-// cell whose box is nearer to the query than the best node found (see ball_search). With folding, when the finest level's Grid Memory fills beyond `fold_load`
-// and the coarsest level is not in use, the coarsest level is released and its entries are given
-// to the finest level (which is re-hashed into the larger table).
+// cell whose box is nearer to the query than the best node found (see ball_search). With folding,
+// when the finest level's Grid Memory fills beyond `fold_load` and the coarsest level is not in
+// use, the coarsest level is released and its entries are given to the finest level (which is
+// re-hashed into the larger table).
 //
 // The planner and the accelerator model both drive this class, so they find the same candidates;
 // every lookup also reports the memory accesses it made, which the model turns into time.
@@ -43,8 +44,9 @@ struct UnlistedCells {
 struct BallPhase {
   std::size_t first_access = 0;
   std::size_t first_candidate = 0;
-  std::int64_t bounds = 0;  // cell-to-query distance bounds computed (cells considered)
+  std::int64_t bounds = 0;     // cell-to-query distance bounds computed (cells considered)
   std::int64_t open_peak = 0;  // the most cells waiting in the walk's queue at once
+  std::int64_t dropped = 0;    // cells a full queue dropped (node_grid.nn_ball_queue)
   bool capped = false;         // nn_ball_cells stopped it before the bound did
   bool ran = false;
 };
@@ -153,10 +155,12 @@ class MultiResGrid {
   // is nearer to q than the best node found so far, nearest box first (a best-first walk of the
   // cell offsets, each offset reached from exactly one parent), skipping the cells within
   // `ring`, which the first ring already read or counted. Stops when the nearest unread box is
-  // no nearer than the best node (the result is then the exact nearest of the visible nodes) or
-  // after nn_ball_cells cells.
-  void ball_search(const Config& q, const GridView& view, const CellKey& center, int ring,
-                   GridLookup& out) const;
+  // no nearer than the best node (the result is then the exact nearest of the visible nodes,
+  // unless the walk's bounded queue dropped a cell) or after nn_ball_cells cells.
+  // The walk runs at the finest level (node_grid.nn_ball_level "finest"), whose small cells
+  // hold fewer nodes beyond the radius, or at the view's; `clamped` is q clamped into the box.
+  void ball_search(const Config& q, const GridView& view, const CellKey& ring_center, int ring,
+                   const Config& clamped, GridLookup& out) const;
 
   Config lower_, upper_;
   NodeGridConfig config_;
@@ -170,6 +174,7 @@ class MultiResGrid {
   int nodes_ = 0;
   Config box_min_, box_max_;  // explored region AABB
   bool ball_;
+  bool ball_finest_;
   std::vector<Config> positions_;  // by node ID: the ball search compares as it goes
 };
 

@@ -63,6 +63,9 @@ const StatTable<PlanStats>& PlanStats::table() {
       D("nn_ball_capped", "queries", StatMerge::kSum, &S::nn_ball_capped,
         "nn_search ball: nearest queries nn_ball_cells stopped before the bound did")
           .when(ball_ran),
+      D("nn_ball_dropped", "cells", StatMerge::kSum, &S::nn_ball_dropped,
+        "nn_search ball: cells dropped from its full queue (nn_ball_queue)")
+          .when(ball_ran),
       D("probe_depth", "entries", StatMerge::kDistribution, &S::probe_depth,
         "node Grid Memory entries read per hash access"),
       D("obstacle_probe_depth", "entries", StatMerge::kDistribution, &S::obstacle_probe_depth,

@@ -35,6 +35,7 @@ struct PlanStats {
   IntDistribution nn_ball_queue;  // the most cells waiting in its walk's queue, per query
   std::int64_t nn_ball_bounds = 0;
   std::int64_t nn_ball_capped = 0;
+  std::int64_t nn_ball_dropped = 0;      // cells its full queue dropped
   IntDistribution probe_depth;           // Grid Memory entries read per hash access (node grid)
   IntDistribution obstacle_probe_depth;  // same, obstacle grid
   std::int64_t linked_hops = 0;

@@ -17,9 +17,15 @@ namespace {
 
 using Factory = std::function<std::unique_ptr<Planner>(const PlannerConfig&, const Robot&)>;
 
-// Sequential RRT* (batch size 1) over a neighbour index and a collision checker.
+// Sequential RRT* (batch size 1, each sample on the whole tree) over a neighbour index and a
+// collision checker. The config's speculation depth is the accelerator's: a sequential planner
+// has no batches in flight, so it runs at depth 1 (at the config's depth it searched a tree one
+// sample stale, and was not the CPU baseline it is named for).
 template <class Index, class Checker>
-std::unique_ptr<Planner> sequential_rrt(const PlannerConfig& c, const Robot& robot) {
+std::unique_ptr<Planner> sequential_rrt(const PlannerConfig& config, const Robot& robot) {
+  PlannerConfig c = config;
+  c.speculation_depth = 1;
+  c.reexecute_stale = false;
   const double res = c.resolution();
   const bool swept = c.swept_margin;
   return std::make_unique<RrtStarPlanner>(

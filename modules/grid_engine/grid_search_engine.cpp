@@ -7,6 +7,14 @@
 #include "models/util/integer_math.h"
 
 namespace scalempa {
+namespace {
+
+// A ball queue entry: the cell's bound (32 bits) and its coordinates (kCoordBits per built joint).
+int ball_entry_bits(const BuildContext& ctx) {
+  return 32 + ctx.arch.max_dof * kCoordBits;
+}
+
+}  // namespace
 
 GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& ctx)
     : GridEngineIf(name, ctx), memory("memory", "multires_hash_grid_memory") {
@@ -28,11 +36,13 @@ GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& c
   select.multiplies = dof;
   select.comparisons = 1;
   // A ball cell's bound: per DOF the gap to the cell's slab (two subtractions, two comparisons)
-  // squared and summed, then one comparison with the best distance and the queue's ordering
-  // comparisons (one per level of a binary heap of the walk's open cells, about log2 of 64).
+  // squared and summed, one comparison with the best distance, and its insertion into the
+  // walk's queue (a shift-register priority queue: every entry compares with it at once).
+  const auto& grid_cfg = ctx.planner.node_grid;
   bound.multiplies = dof;
   bound.additions = 3 * dof - 1;
-  bound.comparisons = 2 * dof + 1 + 6;
+  bound.comparisons = 2 * dof + 1 + grid_cfg.nn_ball_queue;
+  bound.register_bits_written = ball_entry_bits(ctx);
   cell_address_ = actions_.declare("cell_addresses", address);
   node_insert_ = actions_.declare("node_inserts", insert);
   level_select_ = actions_.declare("level_selects", select);
@@ -66,6 +76,19 @@ ModuleDesign GridSearchEngine::inventory() const {
   m.parts.push_back({"node counter adders", Primitive::kAdder, levels});
   m.parts.push_back({"level-select multiplier", Primitive::kMultiplier, 1});
   m.parts.push_back({"level-select comparator", Primitive::kComparator, 1});
+  if (ctx_.planner.node_grid.nn_search == "ball") {
+    // Per lane, the ball walk: a bound unit (a subtractor pair, two comparators and a
+    // multiplier per joint, an adder tree, the compare with the best distance) and its queue of
+    // nn_ball_queue entries, each a bound and a cell, with a comparator per entry. Ours.
+    const std::int64_t queue = ctx_.planner.node_grid.nn_ball_queue;
+    m.parts.push_back({"ball bound multipliers", Primitive::kMultiplier, lanes * built_dof});
+    m.parts.push_back({"ball bound adders", Primitive::kAdder, lanes * (3 * built_dof - 1)});
+    m.parts.push_back(
+        {"ball bound comparators", Primitive::kComparator, lanes * (2 * built_dof + 1)});
+    m.parts.push_back({"ball queue registers", Primitive::kRegisterBit,
+                       lanes * queue * static_cast<std::int64_t>(ball_entry_bits(ctx_))});
+    m.parts.push_back({"ball queue comparators", Primitive::kComparator, lanes * queue});
+  }
   return m;
 }
 

@@ -15,11 +15,12 @@ namespace scalempa {
 namespace {
 using namespace multires_grid_test;
 
-MultiResGrid ball_grid(int dims, int cap, const char* rule = "ball") {
+MultiResGrid ball_grid(int dims, int cap, const char* rule = "ball", int queue = 1 << 16) {
   NodeGridConfig c;
   c.finest_cell = 1;
   c.nn_search = rule;
   c.nn_ball_cells = cap;
+  c.nn_ball_queue = queue;
   return MultiResGrid(constant(dims, 0), constant(dims, 10), c, 1.0, /*multi_resolution=*/false,
                       /*hashing=*/true);
 }
@@ -85,9 +86,9 @@ TEST_P(BallSearch, FindsTheExactNearestWhereTheFirstRingMissesIt) {
     ASSERT_TRUE(b.ball.ran);
     ASSERT_LE(b.ball.first_access, b.accesses.size());
     EXPECT_EQ(b.ball.first_access, r.accesses.size());
-    EXPECT_EQ(std::vector<std::uint32_t>(b.candidates.begin(),
-                                         b.candidates.begin() + static_cast<std::ptrdiff_t>(
-                                                                    b.ball.first_candidate)),
+    EXPECT_EQ(std::vector<std::uint32_t>(
+                  b.candidates.begin(),
+                  b.candidates.begin() + static_cast<std::ptrdiff_t>(b.ball.first_candidate)),
               r.candidates);
     EXPECT_EQ(b.hit, r.hit);
     EXPECT_FALSE(r.ball.ran);
@@ -122,6 +123,28 @@ TEST(BallSearchCap, ReadsAtMostTheCapAndSaysWhenItStopped) {
     }
     EXPECT_GT(capped, 0) << "cap " << cap;
   }
+}
+
+TEST(BallSearchQueue, AFullQueueDropsCellsButNeverLosesTheRingsAnswer) {
+  const int dims = 7;
+  const Cloud cloud = random_cloud(dims, 420, 300, 13);
+  MultiResGrid ring = ball_grid(dims, 1 << 20, "ring");
+  MultiResGrid small = ball_grid(dims, 1 << 20, "ball", 2);
+  fill(ring, cloud.nodes);
+  fill(small, cloud.nodes);
+  std::int64_t dropped = 0;
+  int inexact = 0;
+  for (const Config& q : cloud.queries) {
+    GridLookup r, s;
+    ring.nearest_candidates(q, r);
+    small.nearest_candidates(q, s);
+    EXPECT_LE(s.ball.open_peak, 2);
+    EXPECT_LE(found_distance(cloud.nodes, s, q), found_distance(cloud.nodes, r, q));
+    dropped += s.ball.dropped;
+    inexact += found_distance(cloud.nodes, s, q) > nearest_distance(cloud.nodes, q, 420);
+  }
+  EXPECT_GT(dropped, 0);
+  EXPECT_GT(inexact, 0);  // what the drops cost: the unbounded queue is exact on these queries
 }
 
 TEST(BallSearchView, SeesOnlyTheViewsNodes) {

@@ -1,8 +1,8 @@
 // Functional equivalence: the timed model plans exactly what the untimed software grid planner
 // plans, for every robot, with batches of 1, 2 (default) and 4 samples, with the brute-force
-// variants of Collision Check and Neighbor Search, with either nearest search, at speculation depths 1, 2 and 4, and with
-// planner.termination: budget. Success, termination, path, path cost, nodes, iterations and the
-// whole final tree must match bit for bit.
+// variants of Collision Check and Neighbor Search, with either nearest search, at speculation
+// depths 1, 2 and 4, and with planner.termination: budget. Success, termination, path, path cost,
+// nodes, iterations and the whole final tree must match bit for bit.
 #include <string>
 #include <tuple>
 #include <vector>

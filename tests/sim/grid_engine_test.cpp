@@ -98,7 +98,7 @@ EngineRun check_against_grid_index(const Overrides& overrides) {
       reference.near(q, r, near, stats);
       const GridLookup range = reference.last_lookup();
       t = h.now();
-      EXPECT_EQ(engine->neighborhood(q, r, 0, &candidates, &ball), near);
+      EXPECT_EQ(engine->neighborhood(q, r, 0, &candidates), near);
       EXPECT_EQ(candidates, static_cast<int>(range.candidates.size()));
       EXPECT_EQ(h.now() - t, lookup_cycles(a, range.accesses, false));
       out.nonempty_neighborhoods += near.empty() ? 0 : 1;
@@ -154,7 +154,7 @@ TEST_F(SimTest, NoGridEngineAcceptsInsertsAndRefusesLookups) {
     int candidates = 0;
     BallLookup ball;
     EXPECT_THROW(engine->nearest(h.task.task.start, 0, &candidates, &ball), std::logic_error);
-    EXPECT_THROW(engine->neighborhood(h.task.task.start, 1.0, 0, &candidates, &ball), std::logic_error);
+    EXPECT_THROW(engine->neighborhood(h.task.task.start, 1.0, 0, &candidates), std::logic_error);
   }));
 }
 

@@ -157,12 +157,21 @@ class StubEngine : public sc_core::sc_module, public GridSearchIf {
 
   void begin_batch() override { ++begin_batches; }
   void replay_batch(std::int64_t batch) override { replayed.push_back(batch); }
-  int nearest(const Config&, std::int64_t, int* found) override {
+  int nearest(const Config&, std::int64_t, int* found, BallLookup* ball_out) override {
     ++nearest_calls;
     if (!lookups_allowed) ADD_FAILURE() << "a nearest lookup reached the engine";
     clock_.wait(lookup_cycles);
     *found = candidates;
+    *ball_out = ball;
     return nearest_id;
+  }
+  // A canned ball phase for every nearest lookup (none by default), and when each was timed.
+  BallLookup ball;
+  int ball_cycles = 0;
+  std::vector<std::int64_t> ball_starts;
+  void ball_lookup(const BallLookup&) override {
+    ball_starts.push_back(clock_.now());
+    clock_.wait(ball_cycles);
   }
   std::vector<int> neighborhood(const Config&, double, std::int64_t, int* found) override {
     ++neighborhood_calls;

@@ -290,6 +290,40 @@ TEST_F(SimTest, NeighborSearchModuleBigJobFinishesFasterWithMoreDistanceUnits) {
   EXPECT_EQ(cycles[1] - cycles[2], (13 - 7) * k);
 }
 
+// The ball phase (node_grid.nn_search ball) begins only once the first ring's candidates are
+// compared, its radius being their best distance: on an idle lane a nearest job takes the ring's
+// collection and distances, then the engine's ball time, then the ball nodes' collection and
+// distances, one after the other.
+TEST_F(SimTest, NeighborSearchModuleBallPhaseFollowsTheRingsDistances) {
+  ModuleHarness h(load_config("drone", {}, 1));
+  prepare_tree(h);
+  int drawn = 0;
+  const Candidate sample = h.task.kernel.draw_batch(&drawn).front();
+  SearchBench b(h, "grid");
+  b.engine.nearest_id = 0;
+  b.engine.candidates = 12;
+  b.engine.lookup_cycles = 5;
+  const auto& ns = h.config.architecture.neighbor_search;
+  std::int64_t without = 0;
+  EXPECT_TRUE(h.run([&] {
+    const std::int64_t t0 = h.now();
+    b.jobs.write({SearchJob::kNearest, sample, 1});
+    b.extensions.read();
+    without = h.now() - t0;
+    EXPECT_EQ(without, 5 + lane_cycles(h, 12) + ns.steer_latency + 1);
+    EXPECT_TRUE(b.engine.ball_starts.empty());  // no ball phase: the engine is not asked
+    b.engine.ball.cells.resize(3);
+    b.engine.ball.candidates = 20;
+    b.engine.ball_cycles = 9;
+    const std::int64_t t1 = h.now();
+    b.jobs.write({SearchJob::kNearest, sample, 1});
+    b.extensions.read();
+    ASSERT_EQ(b.engine.ball_starts.size(), 1u);
+    EXPECT_EQ(b.engine.ball_starts[0] - t1, 5 + lane_cycles(h, 12));
+    EXPECT_EQ(h.now() - t1, without + 9 + lane_cycles(h, 20));
+  }));
+}
+
 // The pool is shared by the lanes: two lanes' jobs on one unit queue behind each other (the
 // unit does both jobs' distances), on two units they run side by side. Two jobs on one unit
 // take about twice one job's distance time; with two units the second job costs little.

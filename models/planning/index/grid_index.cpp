@@ -89,12 +89,12 @@ int GridIndex::nearest(const Config& q, const GridView& view, PlanStats& stats) 
   stats.visited_cells.add(lookup_.cells_probed());
   if (grid_.ball()) {
     const BallPhase& b = lookup_.ball;
-    stats.nn_ball_cells.add(b.ran ? static_cast<std::int64_t>(lookup_.accesses.size() -
-                                                              b.first_access)
-                                  : 0);
+    stats.nn_ball_cells.add(
+        b.ran ? static_cast<std::int64_t>(lookup_.accesses.size() - b.first_access) : 0);
     stats.nn_ball_queue.add(b.open_peak);
     stats.nn_ball_bounds += b.bounds;
     if (b.capped) ++stats.nn_ball_capped;
+    stats.nn_ball_dropped += b.dropped;
   }
   record(lookup_, stats);
   return nearest_of(tree_, lookup_.candidates, q);
