@@ -38,6 +38,7 @@ datapath-plans|docs/model/datapath.md|long
 bench-planners|docs/results/cpu-planners.md|long
 design-space|docs/results/|long
 certified-success|docs/results/success-per-setting.md|long
+nn-search|docs/results/nn-search.md|long
 evaluate-k20-prior|docs/results/evaluation/report-k20-prior.md|long
 evaluate-k50-accelerator|docs/results/evaluation/report-k50-accelerator.md|long
 evaluate-k10|docs/results/evaluation/report-k10.md|long
@@ -358,6 +359,7 @@ recipe_bench-planners() {
 # Whole-file recipes: they write their files themselves.
 recipe_design-space() { "$root/scripts/docs/design_space.sh" "$build" >&2; }
 recipe_certified-success() { "$root/scripts/docs/certified_success.sh" "$build" >&2; }
+recipe_nn-search() { "$root/scripts/docs/nn_search.sh" "$build" >&2; }
 evaluate_into() {
   local out="$1" dir
   shift

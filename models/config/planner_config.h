@@ -38,13 +38,15 @@ struct NodeGridConfig {
   // best node found so far, nearest cell first, until none is or `nn_ball_cells` cells were read
   // (exact when the bound does not stop it).
   std::string nn_search = "ring";
-  int nn_ball_cells = 64;
+  int nn_ball_cells = 8;
   // The walk's queue of cells still to consider, nearest first (entries; a full queue drops
   // its farthest): the hardware's, so the software planner's walk is the same.
   int nn_ball_queue = 16;
-  // The level the ball walks: "finest" (every level holds every node, and a fine cell brings
-  // fewer nodes from beyond the radius) or "selected", the first ring's.
-  std::string nn_ball_level = "finest";
+  // The level the ball walks: "selected", the first ring's, or "finest" (every level holds every
+  // node, and a fine cell brings fewer nodes from beyond the radius, but the ball spans more
+  // cells). 8 cells at the selected level is the cheapest point that reaches the paper's 92.5%
+  // exact on every robot (docs/results/nn-search.md).
+  std::string nn_ball_level = "selected";
   // The Multi-resolution Hash-grid Memory's sizes. Not keys here: they are the memory's, set in
   // architecture.memories.multires_hash_grid and copied in when a run config is loaded, so the
   // software planner and the model size the same memory from one key each.
