@@ -3,6 +3,7 @@
 // h = (sum x_i * p_i) mod M.
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 
 #include "models/geometry/types.h"
 
@@ -46,6 +47,13 @@ inline CellKey cell_of(const Config& p, const Config& origin, double cell) {
     k[i] = static_cast<std::int32_t>(std::floor((p[i] - origin[i]) / cell));
   }
   return k;
+}
+
+// The Manhattan distance between two cells, in cells.
+inline int manhattan(const CellKey& a, const CellKey& b) {
+  int d = 0;
+  for (int i = 0; i < a.dims; ++i) d += std::abs(a[i] - b[i]);
+  return d;
 }
 
 }  // namespace scalempa

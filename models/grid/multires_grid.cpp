@@ -131,20 +131,6 @@ bool MultiResGrid::holds_visible(const CellKey& cell, int level, std::uint32_t v
   return std::any_of(ids.begin(), ids.end(), [visible](std::uint32_t id) { return id < visible; });
 }
 
-namespace {
-
-// Most cells one lookup reads before it turns to the list of occupied cells (which gives the same
-// candidates in the same order): a query in a huge, sparsely explored region stays bounded.
-constexpr std::int64_t kEnumerationBudget = 1 << 16;
-
-int manhattan(const CellKey& a, const CellKey& b) {
-  int d = 0;
-  for (int i = 0; i < a.dims; ++i) d += std::abs(a[i] - b[i]);
-  return d;
-}
-
-}  // namespace
-
 void MultiResGrid::read_occupied(const std::vector<CellKey>& cells, int level,
                                  std::uint32_t visible, GridLookup& out) const {
   for (const CellKey& c : cells) read_cell(c, level, visible, out);
@@ -186,7 +172,7 @@ int MultiResGrid::first_ring(const Config& q, const GridView& view, GridLookup& 
         if (remaining == 0) break;
       }
       cell[dim] = center[dim];
-      over = static_cast<std::int64_t>(out.accesses.size()) > kEnumerationBudget;
+      over = static_cast<std::int64_t>(out.accesses.size()) > kNodeEnumerationBudget;
       return;
     }
     for (int o = -remaining; o <= remaining && !over; ++o) {
@@ -262,120 +248,6 @@ int MultiResGrid::first_ring(const Config& q, const GridView& view, GridLookup& 
   return nearest;
 }
 
-void MultiResGrid::ball_search(const Config& q, const GridView& view, const CellKey& ring_center,
-                               int ring, const Config& clamped, GridLookup& out) const {
-  // Level 0 is never folded, so it is the finest active level of every view.
-  const int l = ball_finest_ ? 0 : view.level;
-  const double side = levels_[static_cast<std::size_t>(l)].cell;
-  const double ring_side = levels_[static_cast<std::size_t>(view.level)].cell;
-  const CellKey lo = cell_at(view.box_min, l), hi = cell_at(view.box_max, l);
-  const CellKey center = cell_at(clamped, l);
-  const int dims = center.dims;
-  // True if the first ring already read (or counted as empty) every node `cell` can hold: the
-  // ring's level cells its box overlaps are all within `ring` of the ring's centre.
-  const auto covered = [&](const CellKey& cell) {
-    if (l == view.level) return manhattan(cell, ring_center) <= ring;
-    int far = 0;
-    for (int i = 0; i < dims; ++i) {
-      const double a = cell[i] * side, b = (cell[i] + 1) * side;
-      const int first = static_cast<int>(std::floor(a / ring_side));
-      const int last = static_cast<int>(std::ceil(b / ring_side)) - 1;
-      far += std::max(std::abs(first - ring_center[i]), std::abs(last - ring_center[i]));
-      if (far > ring) return false;
-    }
-    return true;
-  };
-  BallPhase& ball = out.ball;
-  ball.ran = true;
-  ball.first_access = out.accesses.size();
-  ball.first_candidate = out.candidates.size();
-  double best = std::numeric_limits<double>::infinity();  // squared distances throughout
-  const auto compare = [&](std::size_t from) {
-    for (std::size_t i = from; i < out.candidates.size(); ++i)
-      best = std::min(best, (positions_[out.candidates[i]] - q).squaredNorm());
-  };
-  compare(0);
-  // The squared distance from q to the box of `cell`: per dimension, the gap to the cell's slab.
-  const auto bound = [&](const CellKey& cell) {
-    double b = 0;
-    for (int i = 0; i < dims; ++i) {
-      const double a = lower_[i] + cell[i] * side;
-      const double g = std::max({0.0, a - q[i], q[i] - (a + side)});
-      b += g * g;
-    }
-    ++ball.bounds;
-    return b;
-  };
-  // An offset from `center` is reached from one parent only: the offset with its last non-zero
-  // dimension one step nearer to 0. So its children step that dimension further out (same sign)
-  // or start a later dimension at +-1; a child's box is never nearer than its parent's, and a
-  // cell outside the explored box has every descendant outside it too.
-  struct Entry {
-    double bound;
-    CellKey cell;
-    int last;  // its last non-zero dimension (-1: the centre)
-    int sign;
-  };
-  // The walk's queue, nearest entry last; ties in cell order, so the walk is deterministic.
-  // Bounded as the hardware's is (nn_ball_queue entries): a push into a full queue drops its
-  // farthest entry (or the pushed one, if that is the farthest).
-  const auto farther = [](const Entry& a, const Entry& b) {
-    if (a.bound != b.bound) return a.bound > b.bound;
-    return std::lexicographical_compare(b.cell.c.begin(), b.cell.c.begin() + b.cell.dims,
-                                        a.cell.c.begin(), a.cell.c.begin() + a.cell.dims);
-  };
-  std::vector<Entry> open;
-  const auto capacity = static_cast<std::size_t>(config_.nn_ball_queue);
-  const auto enqueue = [&](const Entry& e) {
-    open.insert(std::upper_bound(open.begin(), open.end(), e, farther), e);
-    if (open.size() > capacity) {
-      open.erase(open.begin());
-      ++ball.dropped;
-    }
-    ball.open_peak = std::max(ball.open_peak, static_cast<std::int64_t>(open.size()));
-  };
-  const auto push = [&](const CellKey& cell, int last, int sign) {
-    if (cell[last] < lo[last] || cell[last] > hi[last]) return;
-    const double b = bound(cell);
-    if (b < best) enqueue({b, cell, last, sign});
-  };
-  enqueue({bound(center), center, -1, 0});
-  int read = 0;
-  std::int64_t popped = 0;
-  while (!open.empty()) {
-    const Entry e = open.back();
-    open.pop_back();
-    if (e.bound >= best) break;  // no unread cell can hold a nearer node
-    if (++popped > kEnumerationBudget) {
-      ball.capped = true;  // a host bound, far beyond any cap a design would set
-      break;
-    }
-    if (!covered(e.cell)) {
-      if (read == config_.nn_ball_cells) {
-        ball.capped = true;
-        break;
-      }
-      const std::size_t first = out.candidates.size();
-      read_cell(e.cell, l, view.visible, out);
-      ++read;
-      compare(first);
-    }
-    CellKey child = e.cell;
-    if (e.last >= 0) {
-      child[e.last] += e.sign;
-      push(child, e.last, e.sign);
-      child[e.last] = e.cell[e.last];
-    }
-    for (int j = e.last + 1; j < dims; ++j) {
-      for (int sign : {-1, 1}) {
-        child[j] = center[j] + sign;
-        push(child, j, sign);
-      }
-      child[j] = e.cell[j];
-    }
-  }
-}
-
 std::vector<std::int64_t> ring_cell_counts(const CellKey& center, const CellKey& lo,
                                            const CellKey& hi, int k) {
   if (k <= 0) return {};
@@ -428,7 +300,7 @@ void MultiResGrid::range_candidates(const Config& q, double r, const GridView& v
     count *= static_cast<double>(hi[i]) - lo[i] + 1;
   }
   const CellStore& store = *levels_[static_cast<std::size_t>(l)].store;
-  if (count > kEnumerationBudget && count > store.occupied()) {
+  if (count > kNodeEnumerationBudget && count > store.occupied()) {
     // The occupied cells inside [lo, hi], in the enumeration's order (dimension 0 fastest).
     std::vector<CellKey> cells, inside;
     store.occupied_cells(cells);

@@ -78,6 +78,10 @@ std::vector<std::int64_t> ring_cell_counts(const CellKey& center, const CellKey&
 // The most cells one lookup is charged for (a bound on the timed model's numbers, far beyond
 // any lookup that finishes in a simulated lifetime).
 inline constexpr std::int64_t kMaxProbedCells = std::int64_t{1} << 40;
+// Most cells one lookup reads before it turns to the list of occupied cells (which gives the same
+// candidates in the same order): a query in a huge, sparsely explored region stays bounded. The
+// ball walk stops after as many steps.
+inline constexpr std::int64_t kNodeEnumerationBudget = 1 << 16;
 
 // What one batch's lookups see (Sec. III-B2, speculative batches): the level it selected and
 // the grid as it was when the batch began, i.e. node IDs below `visible` and their explored

@@ -46,7 +46,8 @@ GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& c
   cell_address_ = actions_.declare("cell_addresses", address);
   node_insert_ = actions_.declare("node_inserts", insert);
   level_select_ = actions_.declare("level_selects", select);
-  ball_bound_ = actions_.declare("ball_bounds", bound);
+  // Only a design that has the ball walk has its action.
+  if (grid_cfg.nn_search == "ball") ball_bound_ = actions_.declare("ball_bounds", bound);
   // The address unit's time (one cell address per address_latency, a timing key, not a unit
   // count) is its own part; level selection and folding happen at a batch start, on the
   // tree-update logic's path.

@@ -34,7 +34,8 @@ class GridSearchEngine : public GridEngineIf {
   void timed_accesses(const std::vector<CellAccess>& accesses, bool write,
                       const UnlistedCells& unlisted = {});
 
-  ActionCounter::Id cell_address_, node_insert_, level_select_, ball_bound_;
+  ActionCounter::Id cell_address_ = 0, node_insert_ = 0, level_select_ = 0;
+  ActionCounter::Id ball_bound_ = 0;         // declared only with nn_search ball
   int address_entry_ = 0, level_entry_ = 0;  // critical-path entries
   AccessChains chains_;                      // the call's chains (kept to reuse its storage)
 };

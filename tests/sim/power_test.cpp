@@ -89,6 +89,19 @@ RunActivity busy_activity(const AreaResult& area, std::int64_t cycles, std::int6
   return r;
 }
 
+// The ball nearest search's bound unit and queue are hardware only when it is on, and its queue
+// costs area entry by entry.
+TEST_F(PowerDesign, TheBallSearchCostsAreaOnlyWhenOnAndGrowsWithItsQueue) {
+  const double ring = module_area({}, "neighbor_search");
+  EXPECT_EQ(module_area({{"planner.node_grid.nn_ball_queue", "64"}}, "neighbor_search"), ring);
+  const double ball = module_area({{"planner.node_grid.nn_search", "ball"}}, "neighbor_search");
+  EXPECT_GT(ball, ring);
+  EXPECT_GT(module_area({{"planner.node_grid.nn_search", "ball"},
+                         {"planner.node_grid.nn_ball_queue", "64"}},
+                        "neighbor_search"),
+            ball);
+}
+
 TEST_F(PowerDesign, AreaGrowsWithLanesUnitsAndMemorySizes) {
   const AreaResult a0 = area_of(baxter());
   const auto base = [&](const char* m) { return a0.module(m).area_um2; };
