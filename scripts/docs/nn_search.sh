@@ -90,6 +90,26 @@ for r in robots:
               f"| {100 * x['increase']:.2f}% | {100 * x['mismatch']:.1f}% | {x['dist']:.1f} "
               f"| {x['cells']:.2f} | {x['cpi']:.1f} | {100 * (x['cpi'] / base - 1):+.1f}% |")
 
+print("\n## The ball search against the default, task by task\n")
+print("`scalempa compare` of the two `run` reports above (the default, and `nn_search: ball` at")
+print("its default 8 cells), per robot on its config's 50 tasks: B/A ratios over the tasks both")
+print("solved, geometric means with 95% bootstrap intervals. The ball's fewer iterations pay for")
+print("its cycles only where the latency interval lies below 1.\n")
+print("| robot | success ring | success ball | both solved | iterations | cycles / iteration "
+      "| latency | energy |")
+print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+ball_default = ("ball", 8, 8, "selected", 16)
+for r in robots:
+    tag = lambda g: f"{work}/{r}-" + "-".join(str(a) for a in g) + "-run.json"
+    subprocess.run([exe, "compare", tag(grid[0]), tag(ball_default), "--json", f"{work}/cmp.json"],
+                   check=True, capture_output=True)
+    c = json.load(open(f"{work}/cmp.json"))
+    ratio = lambda k: (lambda v: f"{v['geomean']:.3f} [{v['ci95'][0]:.3f}, {v['ci95'][1]:.3f}]")(
+        c["ratios"][k])
+    print(f"| {r} | {100 * c['success']['a']['rate']:.0f}% | {100 * c['success']['b']['rate']:.0f}% "
+          f"| {c['both_solved']} | {ratio('iterations')} | {ratio('cycles_per_iteration')} "
+          f"| {ratio('latency_ms')} | {ratio('energy_uj')} |")
+
 print("\n## Planning with either search, 60 tasks per robot\n")
 print("`scalempa bench-planners --tasks 12 --planners tree,grid-serial,grid` with the tree memory")
 print("at 65,536 nodes and the node grid at 16,384 entries and chunks (no task ends on a full")
