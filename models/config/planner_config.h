@@ -56,6 +56,7 @@ struct NodeGridConfig {
   int chunk_capacity = 16;   // node IDs per chunk
 
   double cell(double stride) const { return finest_cell > 0 ? finest_cell : 10 * stride; }
+  bool ball() const { return nn_search == "ball"; }  // the ball phase is built and runs
 
   template <class V>
   void visit(V& v) {

@@ -14,7 +14,7 @@ MultiResGrid::MultiResGrid(const Config& lower, const Config& upper, const NodeG
       config_(config),
       hashing_(hashing),
       range_finest_(config.range_level == "finest"),
-      ball_(config.nn_search == "ball"),
+      ball_(config.ball()),
       ball_finest_(config.nn_ball_level == "finest") {
   const int n = multi_resolution ? config.levels : 1;
   const int dims = static_cast<int>(lower.size());
@@ -142,7 +142,7 @@ void MultiResGrid::nearest_candidates(const Config& q, const GridView& view,
   const int ring = first_ring(q, view, out);
   if (!ball_ || out.candidates.empty()) return;
   const Config clamped = q.cwiseMax(view.box_min).cwiseMin(view.box_max);
-  ball_search(q, view, cell_at(clamped, view.level), ring, clamped, out);
+  ball_search(q, view, ring, clamped, out);
 }
 
 int MultiResGrid::first_ring(const Config& q, const GridView& view, GridLookup& out) const {

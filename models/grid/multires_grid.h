@@ -155,16 +155,16 @@ class MultiResGrid {
   // The first-ring phase of a nearest lookup (the paper's search); returns the Manhattan
   // distance of the ring it ended with (0: the query cell held nodes).
   int first_ring(const Config& q, const GridView& view, GridLookup& out) const;
-  // After the first ring, ending at Manhattan distance `ring` from `center`: the cells whose box
-  // is nearer to q than the best node found so far, nearest box first (a best-first walk of the
-  // cell offsets, each offset reached from exactly one parent), skipping the cells within
+  // After the first ring, ending at Manhattan distance `ring` from the cell of `clamped`: the cells
+  // whose box is nearer to q than the best node found so far, nearest box first (a best-first walk
+  // of the cell offsets, each offset reached from exactly one parent), skipping the cells within
   // `ring`, which the first ring already read or counted. Stops when the nearest unread box is
   // no nearer than the best node (the result is then the exact nearest of the visible nodes,
   // unless the walk's bounded queue dropped a cell) or after nn_ball_cells cells.
   // The walk runs at the finest level (node_grid.nn_ball_level "finest"), whose small cells
   // hold fewer nodes beyond the radius, or at the view's; `clamped` is q clamped into the box.
-  void ball_search(const Config& q, const GridView& view, const CellKey& ring_center, int ring,
-                   const Config& clamped, GridLookup& out) const;
+  void ball_search(const Config& q, const GridView& view, int ring, const Config& clamped,
+                   GridLookup& out) const;
 
   Config lower_, upper_;
   NodeGridConfig config_;

@@ -9,14 +9,15 @@
 
 namespace scalempa {
 
-void MultiResGrid::ball_search(const Config& q, const GridView& view, const CellKey& ring_center,
-                               int ring, const Config& clamped, GridLookup& out) const {
+void MultiResGrid::ball_search(const Config& q, const GridView& view, int ring,
+                               const Config& clamped, GridLookup& out) const {
   // Level 0 is never folded, so it is the finest active level of every view.
   const int l = ball_finest_ ? 0 : view.level;
   const double side = levels_[static_cast<std::size_t>(l)].cell;
   const double ring_side = levels_[static_cast<std::size_t>(view.level)].cell;
   const CellKey lo = cell_at(view.box_min, l), hi = cell_at(view.box_max, l);
   const CellKey center = cell_at(clamped, l);
+  const CellKey ring_center = cell_at(clamped, view.level);
   const int dims = center.dims;
   // True if the first ring already read (or counted as empty) every node `cell` can hold: the
   // ring's level cells its box overlaps are all within `ring` of the ring's centre.

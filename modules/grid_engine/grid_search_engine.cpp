@@ -47,7 +47,7 @@ GridSearchEngine::GridSearchEngine(sc_core::sc_module_name name, BuildContext& c
   node_insert_ = actions_.declare("node_inserts", insert);
   level_select_ = actions_.declare("level_selects", select);
   // Only a design that has the ball walk has its action.
-  if (grid_cfg.nn_search == "ball") ball_bound_ = actions_.declare("ball_bounds", bound);
+  if (grid_cfg.ball()) ball_bound_ = actions_.declare("ball_bounds", bound);
   // The address unit's time (one cell address per address_latency, a timing key, not a unit
   // count) is its own part; level selection and folding happen at a batch start, on the
   // tree-update logic's path.
@@ -77,7 +77,7 @@ ModuleDesign GridSearchEngine::inventory() const {
   m.parts.push_back({"node counter adders", Primitive::kAdder, levels});
   m.parts.push_back({"level-select multiplier", Primitive::kMultiplier, 1});
   m.parts.push_back({"level-select comparator", Primitive::kComparator, 1});
-  if (ctx_.planner.node_grid.nn_search == "ball") {
+  if (ctx_.planner.node_grid.ball()) {
     // Per lane, the ball walk: a bound unit (a subtractor pair, two comparators and a
     // multiplier per joint, an adder tree, the compare with the best distance) and its queue of
     // nn_ball_queue entries, each a bound and a cell, with a comparator per entry. Ours.

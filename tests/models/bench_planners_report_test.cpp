@@ -24,11 +24,6 @@ using Json = nlohmann::ordered_json;
 
 const char* const kNone = "\u2013";
 
-Json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return Json::parse(in);
-}
-
 // The cells of a Markdown table row "| a | b |" (trimmed).
 std::vector<std::string> cells(const std::string& row) {
   std::vector<std::string> out;

@@ -18,11 +18,6 @@ namespace {
 using namespace cli_harness;
 using Json = nlohmann::ordered_json;
 
-Json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return Json::parse(in);
-}
-
 std::vector<std::string> drone_run(const TempDir& dir, const std::string& name,
                                    const std::vector<std::string>& sets) {
   std::vector<std::string> a = {"bench-planners",

@@ -176,6 +176,12 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// A JSON file the program wrote, keys in their written order.
+inline nlohmann::ordered_json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::ordered_json::parse(in);
+}
+
 inline bool starts_with(const std::string& s, const std::string& prefix) {
   return s.rfind(prefix, 0) == 0;
 }

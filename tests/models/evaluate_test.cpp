@@ -15,11 +15,6 @@ namespace {
 using namespace cli_harness;
 using Json = nlohmann::ordered_json;
 
-Json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return Json::parse(in);
-}
-
 // evaluate.json without what depends on the host: timing and the CPU planners' wall times.
 Json without_host_times(Json e) {
   e.erase("timing");
